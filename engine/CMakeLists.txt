@@ -1,0 +1,15 @@
+# engine/: rendering and media (DESIGN.md). EGL + OpenGL 4.5 core, assimp import,
+# stb for reading images, libspng for writing PNG. Reads and writes media only.
+file(GLOB_RECURSE INTENT_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
+pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
+pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+pkg_check_modules(OPENGL REQUIRED IMPORTED_TARGET opengl)
+find_package(Threads REQUIRED)
+find_path(STB_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb REQUIRED)
+
+add_library(intent_engine STATIC ${INTENT_ENGINE_SOURCES})
+target_include_directories(intent_engine SYSTEM PRIVATE ${STB_INCLUDE_DIR})
+target_link_libraries(intent_engine PUBLIC Eigen3::Eigen PkgConfig::ASSIMP PkgConfig::SPNG
+                      PkgConfig::EGL PkgConfig::OPENGL Threads::Threads)
+target_compile_definitions(intent_engine PUBLIC GL_GLEXT_PROTOTYPES)
