@@ -39,3 +39,8 @@ if(INTENT_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# The asset generators (assets/src): tools that regenerate the committed assets.
+if(EXISTS ${PROJECT_SOURCE_DIR}/assets/src/CMakeLists.txt)
+  add_subdirectory(assets/src)
+endif()

@@ -1,0 +1,74 @@
+#pragma once
+// A compiled task script: everything the engine and the planner need, as plain values.
+// app::compileTaskScript (YAML -> Shot) is the only producer; the render, plan and export
+// commands are the consumers. Paths are absolute (resolved against the script's folder);
+// lengths in metres, angles in radians; poses are world-from-body, Z up.
+
+#include <Eigen/Geometry>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/diagnostic.hpp"
+
+namespace intent::app {
+
+// A static prop: a mesh placed in the world (table, chair, wall).
+struct PropSpec {
+  std::string name;
+  std::filesystem::path asset;                                  // .glb/.gltf/.obj/... read by assimp
+  Eigen::Isometry3d world_from_prop = Eigen::Isometry3d::Identity();
+  SourceLocation where;                                         // the YAML entry, for later errors
+};
+
+// An actor: a skinned humanoid (asset) or a URDF robot (urdf), exactly one of the two.
+struct ActorSpec {
+  std::string name;
+  std::filesystem::path asset;                                  // skinned humanoid .glb; empty for robots
+  std::filesystem::path urdf;                                   // robot description; empty for humans
+  Eigen::Isometry3d world_from_base = Eigen::Isometry3d::Identity();
+  bool swivel_seat = false;                                     // seated on a swivel chair that turns
+  std::vector<std::string> arms;                                // "left", "right" for humans
+  std::string rest = "arms_out";                                // named non-obstructive configuration
+  SourceLocation where;
+};
+
+// A movable object with its grasp set and initial placement.
+struct ObjectSpec {
+  std::string name;
+  std::filesystem::path asset;
+  std::filesystem::path grasps;                                 // grasp-set YAML (docs/grasp-sets.md)
+  Eigen::Isometry3d world_from_object = Eigen::Isometry3d::Identity();
+  std::string support;                                          // prop it rests on; empty if posed freely
+  SourceLocation where;
+};
+
+// A named site: a point/frame on an actor's bone, on a prop, or fixed in the world.
+struct SiteSpec {
+  std::string name;
+  std::string actor, bone, prop;                                // at most one of actor+bone or prop
+  Eigen::Isometry3d offset = Eigen::Isometry3d::Identity();    // parent-from-site (world-from-site if none)
+  SourceLocation where;
+};
+
+// The shot camera. When absent, the renderer frames the scene bounds.
+struct CameraSpec {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Vector3d look_at = Eigen::Vector3d::Zero();
+  double vertical_fov_rad = 0.6981317;                          // 40 degrees
+};
+
+// The whole compiled script.
+struct Shot {
+  std::string name;                                             // output base name (frames: name.####.png)
+  std::filesystem::path script;                                 // absolute path of the task script
+  double fps = 24.0;                                            // frames per second
+  std::optional<CameraSpec> camera;
+  std::vector<PropSpec> props;
+  std::vector<ActorSpec> actors;
+  std::vector<ObjectSpec> objects;
+  std::vector<SiteSpec> sites;
+};
+
+}  // namespace intent::app
