@@ -6,10 +6,9 @@ pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 pkg_check_modules(OPENGL REQUIRED IMPORTED_TARGET opengl)
 find_package(Threads REQUIRED)
-find_path(STB_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
 add_library(intent_engine STATIC ${INTENT_ENGINE_SOURCES})
-target_include_directories(intent_engine SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 target_link_libraries(intent_engine PUBLIC Eigen3::Eigen PkgConfig::ASSIMP PkgConfig::SPNG
-                      PkgConfig::EGL PkgConfig::OPENGL Threads::Threads)
+                      PkgConfig::EGL PkgConfig::OPENGL PkgConfig::STB Threads::Threads)
 target_compile_definitions(intent_engine PUBLIC GL_GLEXT_PROTOTYPES)

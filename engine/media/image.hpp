@@ -1,0 +1,39 @@
+#pragma once
+// An 8-bit RGB image, rows top-first, sRGB-encoded: what the renderer reads back and what
+// PNG files hold.
+
+#include <cstdint>
+#include <filesystem>
+#include <vector>
+
+namespace intent::engine {
+
+struct Image {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> rgb;  // width * height * 3 bytes
+
+  Image() = default;
+  Image(int w, int h) : width(w), height(h), rgb(static_cast<size_t>(w) * h * 3, 0) {}
+  std::uint8_t* pixel(int x, int y) { return &rgb[(static_cast<size_t>(y) * width + x) * 3]; }
+  const std::uint8_t* pixel(int x, int y) const { return &rgb[(static_cast<size_t>(y) * width + x) * 3]; }
+};
+
+// PNG compression effort. kFast (zlib level 1, SUB filter) is ~20 ms at 720p here, kSmall
+// (level 6, adaptive filters) is ~6x slower for ~20% smaller files (REFERENCE.md §7).
+enum class PngEffort { kFast, kSmall };
+
+// Encodes `image` as PNG bytes with libspng. Throws std::runtime_error on encoder failure.
+std::vector<std::uint8_t> encodePng(const Image& image, PngEffort effort = PngEffort::kFast);
+
+// Writes bytes to `path` atomically: a temporary file in the same folder, then rename.
+// An interrupted run leaves either the old file or the new one, never half of one.
+void writeFileAtomic(const std::filesystem::path& path, const std::vector<std::uint8_t>& bytes);
+
+// encodePng + writeFileAtomic.
+void writePng(const std::filesystem::path& path, const Image& image, PngEffort effort = PngEffort::kFast);
+
+// Reads a PNG (or any format stb_image reads) as RGB. Throws std::runtime_error.
+Image readImage(const std::filesystem::path& path);
+
+}  // namespace intent::engine

@@ -1,0 +1,88 @@
+#pragma once
+// The renderer: a headless GL context, uploaded models, and a fixed list of passes -
+//   1. shadow map: depth of every mesh from the key light (orthographic, fitted to the scene);
+//   2. main pass into a multisampled sRGB framebuffer: the ground plane (receives shadows,
+//      faint 10 cm / 1 m grid) and every mesh, lit by the key light with PCF shadows, a cool
+//      sky/warm ground hemisphere fill and a rim light; GPU linear blend skinning (4 weights);
+//   3. resolve (MSAA -> single sample) and read back to an engine::Image.
+//
+// Ownership/threading: a Renderer owns its GlContext and every GL object; use it on the
+// thread that made it. Models are uploaded once and referred to by handle; the CPU copy is
+// kept for bounds. Output is deterministic for a given machine and driver.
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <vector>
+
+#include "engine/assets/model.hpp"
+#include "engine/media/image.hpp"
+#include "engine/render/camera.hpp"
+
+namespace intent::engine {
+
+// Fixed settings of a Renderer (sokol-style: the defaults are the shot defaults).
+struct RenderSettings {
+  int width = 1280;                  // [px]
+  int height = 720;                  // [px]
+  int msaa_samples = 4;              // clamped to what the driver offers; 1 = off
+  int shadow_map_size = 2048;        // [texels] per side
+  Eigen::Vector3f key_light_from{-0.45f, -0.75f, 1.1f};  // direction towards the key light
+  float key_light_intensity = 2.0f;
+  bool ground = true;                // draw the ground plane
+  float ground_height_m = 0.0f;      // z of the ground plane
+  Eigen::Vector3f background{0.60f, 0.64f, 0.70f};  // linear RGB behind everything
+};
+
+// A handle to an uploaded model.
+using ModelHandle = int;
+
+// One model placed in the world, in a pose.
+struct SceneInstance {
+  ModelHandle model = -1;
+  Eigen::Affine3f world_from_model = Eigen::Affine3f::Identity();
+  // Model-from-node transform of every node (Pose::worldTransforms()); empty = rest pose.
+  std::vector<Eigen::Affine3f> node_transforms;
+  // Multiplies every material's base colour (e.g. to mark an object); linear RGBA.
+  Eigen::Vector4f tint = Eigen::Vector4f::Ones();
+};
+
+// What to draw: a list of instances.
+struct Scene {
+  std::vector<SceneInstance> instances;
+};
+
+// Wall-clock cost of the last render() call, split by stage.
+struct RenderTimings {
+  double draw_s = 0;      // shadow + main pass, until the GPU (llvmpipe) finished
+  double readback_s = 0;  // resolve + glReadPixels + row flip
+};
+
+class Renderer {
+ public:
+  // Makes the GL context, compiles shaders from shaders/, allocates the render targets.
+  // Throws GpuError.
+  explicit Renderer(const RenderSettings& settings = {});
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // Uploads `model` (meshes, textures); the Renderer keeps a copy for bounds.
+  ModelHandle upload(const Model& model);
+  const Model& model(ModelHandle handle) const;
+
+  // World-space bounds of everything in `scene`, in its poses.
+  Eigen::AlignedBox3f bounds(const Scene& scene) const;
+  // Renders `scene` from `camera` and returns the sRGB image.
+  Image render(const Scene& scene, const Camera& camera);
+
+  const RenderSettings& settings() const;
+  const RenderTimings& lastTimings() const;
+  // "surfaceless: llvmpipe (...), 4.5 (Core Profile) Mesa ..." - for logs and reports.
+  std::string description() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace intent::engine

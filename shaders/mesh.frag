@@ -1,0 +1,62 @@
+#version 450 core
+// Main pass for meshes: base colour (x texture) lit by a shadowed key light, a sky/ground
+// hemisphere fill and a rim light; written linear into an sRGB framebuffer.
+
+in vec3 v_world_position;
+in vec3 v_world_normal;
+in vec2 v_uv;
+in vec4 v_light_clip;
+
+uniform vec4 u_base_color;          // linear RGBA (material x instance tint)
+uniform float u_roughness;
+uniform sampler2D u_base_texture;   // sRGB texture (a white texel when the material has none)
+uniform sampler2DShadow u_shadow_map;
+uniform vec3 u_light_to;            // unit vector towards the key light
+uniform float u_light_intensity;
+uniform vec3 u_camera_position;
+uniform vec2 u_shadow_texel;        // 1 / shadow map size
+
+out vec4 out_color;
+
+// Fraction of the key light reaching this point: four rotated-grid taps of hardware-filtered
+// depth comparisons (each a 2x2 bilinear PCF): a soft ~3-texel penumbra at 16 compares.
+float keyLightVisibility(vec3 normal) {
+  vec3 ndc = v_light_clip.xyz / v_light_clip.w;
+  vec3 coord = ndc * 0.5 + 0.5;
+  if (any(lessThan(coord.xy, vec2(0.0))) || any(greaterThan(coord.xy, vec2(1.0))) || coord.z > 1.0)
+    return 1.0;
+  // Slope-scaled bias against acne on surfaces grazing the light.
+  float cos_light = clamp(dot(normal, u_light_to), 0.0, 1.0);
+  float bias = 0.0004 + 0.0012 * sqrt(1.0 - cos_light * cos_light) / max(cos_light, 0.2);
+  float lit = 0.0;
+  const vec2 taps[4] = vec2[](vec2(-0.7, -0.3), vec2(0.3, -0.7), vec2(0.7, 0.3), vec2(-0.3, 0.7));
+  for (int i = 0; i < 4; ++i)
+    lit += texture(u_shadow_map, vec3(coord.xy + taps[i] * u_shadow_texel * 1.6, coord.z - bias));
+  return lit * 0.25;
+}
+
+void main() {
+  vec4 base = u_base_color * texture(u_base_texture, v_uv);
+  if (base.a < 0.05) discard;
+  vec3 normal = normalize(v_world_normal);
+  vec3 to_eye = normalize(u_camera_position - v_world_position);
+  if (dot(normal, to_eye) < 0.0) normal = -normal;  // two-sided: thin props show both faces
+
+  float visibility = keyLightVisibility(normal);
+  float diffuse = max(dot(normal, u_light_to), 0.0);
+  vec3 half_vector = normalize(u_light_to + to_eye);
+  float shininess = mix(96.0, 4.0, clamp(u_roughness, 0.0, 1.0));
+  float specular = pow(max(dot(normal, half_vector), 0.0), shininess) * (1.0 - u_roughness) * 0.6;
+
+  vec3 sky = vec3(0.50, 0.56, 0.66), ground = vec3(0.30, 0.26, 0.22);
+  vec3 hemisphere = mix(ground, sky, normal.z * 0.5 + 0.5);
+  vec3 rim_to = normalize(vec3(0.6, 0.8, 0.35));
+  float rim = max(dot(normal, rim_to), 0.0) * 0.35;
+
+  vec3 key = vec3(1.0, 0.96, 0.90) * u_light_intensity * visibility;
+  vec3 color = base.rgb * (key * diffuse + hemisphere * 0.5 + vec3(0.75, 0.8, 0.9) * rim) +
+               key * specular;
+  // Gentle filmic shoulder so highlights roll off instead of clipping.
+  color = color / (1.0 + 0.15 * color);
+  out_color = vec4(color, 1.0);
+}
