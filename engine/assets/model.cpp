@@ -257,6 +257,17 @@ Model loadModel(const std::filesystem::path& file, const ImportOptions& options)
   return model;
 }
 
+TextureImage loadTextureImage(const std::filesystem::path& file) {
+  TextureImage image;
+  image.source = file.string();
+  int channels = 0;
+  stbi_uc* pixels = stbi_load(file.string().c_str(), &image.width, &image.height, &channels, 4);
+  if (pixels == nullptr) throw AssetError(file.string() + ": cannot read image: " + stbi_failure_reason());
+  image.rgba.assign(pixels, pixels + static_cast<size_t>(image.width) * image.height * 4);
+  stbi_image_free(pixels);
+  return image;
+}
+
 Pose::Pose(const Model& model) : model_(&model) {
   local_.reserve(model.nodes.size());
   for (const Node& node : model.nodes) local_.push_back(node.rest);

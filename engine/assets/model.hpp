@@ -99,6 +99,10 @@ class AssetError : public std::runtime_error {
 // bone weights per vertex (renormalised), the root rotated into Z-up. Throws AssetError.
 Model loadModel(const std::filesystem::path& file, const ImportOptions& options = {});
 
+// Reads an image file as a base-colour texture (for formats, such as minetest's .b3d, whose
+// textures are assigned by the application rather than named in the file). Throws AssetError.
+TextureImage loadTextureImage(const std::filesystem::path& file);
+
 // A pose of a model's node graph: one local (parent-from-node) transform per node.
 class Pose {
  public:

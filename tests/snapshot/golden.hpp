@@ -1,0 +1,127 @@
+#pragma once
+// The golden-image harness shared by the snapshot tests.
+//
+// A pixel "differs" when any channel differs from the golden by more than
+// Tolerance::max_channel_difference levels (of 255); a comparison passes when at most
+// Tolerance::max_differing_fraction of the pixels differ (Filament's renderdiff rule, which
+// absorbs llvmpipe's small differences across CPUs, REFERENCE.md §7, §9).
+//
+// Goldens live in tests/snapshot/goldens/<name>.png. On failure the actual image and a diff
+// image (differing pixels red over a dimmed grey copy) are written to
+// <build>/tests/snapshot-failures/. To regenerate goldens after an intended change:
+//   INTENT_UPDATE_GOLDENS=1 ctest --test-dir build -L snapshot
+// then look at every changed PNG (git diff --stat tests/snapshot/goldens) before committing.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "engine/media/image.hpp"
+#include "engine/render/renderer.hpp"
+
+namespace intent::snapshot {
+
+struct Tolerance {
+  int max_channel_difference = 3;        // levels of 255
+  double max_differing_fraction = 0.01;  // of all pixels
+};
+
+struct Comparison {
+  bool same_size = false;
+  size_t differing_pixels = 0;
+  double differing_fraction = 1.0;
+  int max_difference = 255;
+};
+
+inline Comparison compareImages(const engine::Image& actual, const engine::Image& expected, int threshold) {
+  Comparison c;
+  c.same_size = actual.width == expected.width && actual.height == expected.height;
+  if (!c.same_size) return c;
+  c.max_difference = 0;
+  const size_t pixels = static_cast<size_t>(actual.width) * actual.height;
+  for (size_t i = 0; i < pixels; ++i) {
+    int worst = 0;
+    for (int k = 0; k < 3; ++k) worst = std::max(worst, std::abs(int(actual.rgb[3 * i + k]) - int(expected.rgb[3 * i + k])));
+    c.max_difference = std::max(c.max_difference, worst);
+    if (worst > threshold) ++c.differing_pixels;
+  }
+  c.differing_fraction = pixels ? static_cast<double>(c.differing_pixels) / static_cast<double>(pixels) : 0.0;
+  return c;
+}
+
+inline bool passes(const Comparison& c, const Tolerance& t) {
+  return c.same_size && c.differing_fraction <= t.max_differing_fraction;
+}
+
+// Differing pixels in red over a dimmed greyscale copy of `actual`.
+inline engine::Image diffImage(const engine::Image& actual, const engine::Image& expected, int threshold) {
+  engine::Image out(actual.width, actual.height);
+  for (int y = 0; y < actual.height; ++y)
+    for (int x = 0; x < actual.width; ++x) {
+      const std::uint8_t* a = actual.pixel(x, y);
+      const std::uint8_t* e = expected.pixel(x, y);
+      std::uint8_t* o = out.pixel(x, y);
+      int worst = 0;
+      for (int k = 0; k < 3; ++k) worst = std::max(worst, std::abs(int(a[k]) - int(e[k])));
+      const auto grey = static_cast<std::uint8_t>((a[0] + a[1] + a[2]) / 9);
+      if (worst > threshold) {
+        o[0] = 255;
+        o[1] = o[2] = 0;
+      } else {
+        o[0] = o[1] = o[2] = grey;
+      }
+    }
+  return out;
+}
+
+inline std::filesystem::path goldenPath(const std::string& name) {
+  return std::filesystem::path(INTENT_TEST_DIR) / "snapshot" / "goldens" / (name + ".png");
+}
+
+// Compares `actual` with the golden called `name` (or writes it in update mode).
+inline ::testing::AssertionResult matchesGolden(const engine::Image& actual, const std::string& name,
+                                                const Tolerance& tolerance = {}) {
+  const auto golden = goldenPath(name);
+  if (const char* update = std::getenv("INTENT_UPDATE_GOLDENS"); update && std::string(update) == "1") {
+    std::filesystem::create_directories(golden.parent_path());
+    engine::writePng(golden, actual, engine::PngEffort::kSmall);
+    return ::testing::AssertionSuccess() << "updated " << golden;
+  }
+  if (!std::filesystem::exists(golden))
+    return ::testing::AssertionFailure() << "no golden " << golden
+                                         << "; create it with INTENT_UPDATE_GOLDENS=1 ctest -L snapshot";
+  const engine::Image expected = engine::readImage(golden);
+  const Comparison c = compareImages(actual, expected, tolerance.max_channel_difference);
+  if (passes(c, tolerance)) return ::testing::AssertionSuccess();
+  const auto out_dir = std::filesystem::current_path() / "snapshot-failures";
+  std::filesystem::create_directories(out_dir);
+  engine::writePng(out_dir / (name + ".actual.png"), actual);
+  if (c.same_size) engine::writePng(out_dir / (name + ".diff.png"), diffImage(actual, expected, tolerance.max_channel_difference));
+  auto failure = ::testing::AssertionFailure();
+  if (!c.same_size)
+    return failure << name << ": size " << actual.width << "x" << actual.height << " but the golden is "
+                   << expected.width << "x" << expected.height << "; actual written to " << out_dir;
+  return failure << name << ": " << c.differing_pixels << " pixels (" << 100.0 * c.differing_fraction
+                 << "%) differ by more than " << tolerance.max_channel_difference << " (allowed "
+                 << 100.0 * tolerance.max_differing_fraction << "%), max difference " << c.max_difference
+                 << "; actual and diff written to " << out_dir;
+}
+
+// Snapshot size: small enough to keep goldens and test time small, large enough to see detail.
+inline engine::RenderSettings snapshotSettings() {
+  engine::RenderSettings s;
+  s.width = 640;
+  s.height = 360;
+  return s;
+}
+
+// One renderer per test executable (context creation is the slow part).
+inline engine::Renderer& sharedRenderer() {
+  static engine::Renderer renderer(snapshotSettings());
+  return renderer;
+}
+
+}  // namespace intent::snapshot
