@@ -1,0 +1,9 @@
+# bench_ik: the project's IK solvers against KDL (a benchmark-only dependency,
+# Debian liborocos-kdl-dev) on the same random reachable poses. See docs/kinematics.md.
+pkg_check_modules(OROCOS_KDL IMPORTED_TARGET orocos-kdl)
+if(OROCOS_KDL_FOUND)
+  add_executable(bench_ik ${CMAKE_CURRENT_SOURCE_DIR}/bench_ik.cpp)
+  target_link_libraries(bench_ik PRIVATE intent_planner PkgConfig::OROCOS_KDL)
+else()
+  message(STATUS "bench_ik skipped: orocos-kdl (liborocos-kdl-dev) not found")
+endif()
