@@ -17,7 +17,7 @@ struct RenderRequest {
   int height = 720;                  // [px]
 };
 
-// Called after each frame is written: (frames done, frames total).
+// Called after each frame is rendered and handed to the PNG writer: (frames done, total).
 using FrameProgress = std::function<void(int done, int total)>;
 
 // Loads every asset first (throwing InputError naming the file and assimp's reason, before

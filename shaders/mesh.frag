@@ -42,8 +42,9 @@ void main() {
   vec3 to_eye = normalize(u_camera_position - v_world_position);
   if (dot(normal, to_eye) < 0.0) normal = -normal;  // two-sided: thin props show both faces
 
-  float visibility = keyLightVisibility(normal);
   float diffuse = max(dot(normal, u_light_to), 0.0);
+  // Surfaces facing away from the key light need no shadow lookups (the costly part on llvmpipe).
+  float visibility = diffuse > 0.0 ? keyLightVisibility(normal) : 0.0;
   vec3 half_vector = normalize(u_light_to + to_eye);
   float shininess = mix(96.0, 4.0, clamp(u_roughness, 0.0, 1.0));
   float specular = pow(max(dot(normal, half_vector), 0.0), shininess) * (1.0 - u_roughness) * 0.6;

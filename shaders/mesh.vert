@@ -12,6 +12,7 @@ layout(location = 4) in vec4 in_weights;
 uniform mat4 u_world_from_mesh;   // static: world_from_model * model_from_node; skinned: world_from_model
 uniform mat4 u_clip_from_world;   // camera (main pass) or light (shadow pass)
 uniform mat4 u_light_clip_from_world;
+uniform mat3 u_normal_from_mesh;   // inverse transpose of u_world_from_mesh's 3x3 part (computed once per draw)
 
 #ifdef SKINNED
 layout(std430, binding = 0) readonly buffer Joints { mat4 joint_matrices[]; };
@@ -36,7 +37,7 @@ void main() {
 #ifndef DEPTH_ONLY
   v_world_position = world.xyz;
   // The inverse transpose keeps normals perpendicular under non-uniform scale.
-  v_world_normal = transpose(inverse(mat3(u_world_from_mesh))) * normal;
+  v_world_normal = u_normal_from_mesh * normal;
   v_uv = in_uv;
   v_light_clip = u_light_clip_from_world * world;
 #endif

@@ -48,6 +48,9 @@ class ShaderProgram {
   void set(const char* name, const Eigen::Matrix4f& m) {
     glProgramUniformMatrix4fv(id(), location(name), 1, GL_FALSE, m.data());
   }
+  void set(const char* name, const Eigen::Matrix3f& m) {
+    glProgramUniformMatrix3fv(id(), location(name), 1, GL_FALSE, m.data());
+  }
   void set(const char* name, const Eigen::Vector4f& v) { glProgramUniform4fv(id(), location(name), 1, v.data()); }
   void set(const char* name, const Eigen::Vector3f& v) { glProgramUniform3fv(id(), location(name), 1, v.data()); }
   void set(const char* name, const Eigen::Vector2f& v) { glProgramUniform2fv(id(), location(name), 1, v.data()); }
@@ -249,11 +252,14 @@ void Renderer::Impl::drawMeshes(const Scene& scene, bool depth_only, const Eigen
         glNamedBufferData(joint_buffer.get(), static_cast<GLsizeiptr>(joints.size() * sizeof(Eigen::Matrix4f)),
                           joints.data(), GL_STREAM_DRAW);
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kJointBinding, joint_buffer.get());
-        program.set("u_world_from_mesh", instance.world_from_model.matrix());
-      } else {
-        program.set("u_world_from_mesh",
-                    Eigen::Matrix4f(instance.world_from_model.matrix() * (*nodes)[static_cast<size_t>(mesh.node)].matrix()));
       }
+      // Skinned vertices arrive in model space; static ones in their node's space.
+      const Eigen::Matrix4f world_from_mesh =
+          mesh.skin >= 0 ? instance.world_from_model.matrix()
+                         : Eigen::Matrix4f(instance.world_from_model.matrix() * (*nodes)[static_cast<size_t>(mesh.node)].matrix());
+      program.set("u_world_from_mesh", world_from_mesh);
+      if (!depth_only)
+        program.set("u_normal_from_mesh", Eigen::Matrix3f(world_from_mesh.topLeftCorner<3, 3>().inverse().transpose()));
       if (!depth_only) {
         Material material;
         if (mesh.material >= 0 && mesh.material < static_cast<int>(model.cpu.materials.size()))
