@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace intent::planner {
 
@@ -62,10 +63,16 @@ struct Candidate {
 };
 
 Eigen::Matrix3d rotX(double a) {
-  return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const double c = std::cos(a), s = std::sin(a);
+  Eigen::Matrix3d r;
+  r << 1, 0, 0, 0, c, -s, 0, s, c;
+  return r;
 }
 Eigen::Matrix3d rotZ(double a) {
-  return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const double c = std::cos(a), s = std::sin(a);
+  Eigen::Matrix3d r;
+  r << c, -s, 0, s, c, 0, 0, 0, 1;
+  return r;
 }
 
 // Shoulder angles (both Euler branches) and wrist angles for one swivel angle.
@@ -193,17 +200,21 @@ Status HumanArmIk::solveCanonical(const Eigen::Vector3d& wrist, const Eigen::Mat
     const int steps = static_cast<int>(std::ceil(kTwoPi / options_.swivel_step_rad));
     const double step = kTwoPi / steps;
     const int up_steps = static_cast<int>(std::floor((M_PI - std::abs(phi0)) / step));
+    // Violation at grid point phi0 + m step (m mod steps), for the local search below.
+    std::vector<double> violation(steps, 0.0);
+    violation[0] = chosen.total();
     bool found = false;
     for (int k = 1; k < steps && !found; ++k) {
-      double phi;
+      int grid;  // offset from phi0, in steps
       if (shoulder_first) {
-        phi = k <= up_steps ? phi0 + up * k * step : phi0 - up * (k - up_steps) * step;
+        grid = k <= up_steps ? static_cast<int>(up) * k : -static_cast<int>(up) * (k - up_steps);
       } else {
         const int half = (k + 1) / 2;
-        phi = (k % 2 == 1) ? phi0 + up * half * step : phi0 - up * half * step;
+        grid = (k % 2 == 1) ? static_cast<int>(up) * half : -static_cast<int>(up) * half;
       }
-      const Candidate c = evaluate(circle, phi, wrist, lu, lf, elbow, hand, l);
+      const Candidate c = evaluate(circle, phi0 + grid * step, wrist, lu, lf, elbow, hand, l);
       ++tried;
+      violation[((grid % steps) + steps) % steps] = c.total();
       if (c.total() == 0) {
         chosen = c;
         found = true;
@@ -211,6 +222,54 @@ Status HumanArmIk::solveCanonical(const Eigen::Vector3d& wrist, const Eigen::Mat
                  (c.shoulder_excess == closest.shoulder_excess &&
                   c.wrist_excess < closest.wrist_excess)) {
         closest = c;
+      }
+    }
+    if (!found) {
+      // The feasible swivel range can be narrower than the grid (near the shoulder's
+      // singularity, theta ~ 0, the Euler angles turn quickly with phi): refine the
+      // deepest local minima of the violation by golden-section search.
+      std::vector<int> minima;
+      for (int m = 0; m < steps; ++m) {
+        const double here = violation[m];
+        if (here <= violation[(m + 1) % steps] && here <= violation[(m + steps - 1) % steps])
+          minima.push_back(m);
+      }
+      std::sort(minima.begin(), minima.end(),
+                [&](int a, int b) { return violation[a] < violation[b]; });
+      if (minima.size() > 4) minima.resize(4);
+      const double golden = 0.5 * (std::sqrt(5.0) - 1.0);
+      for (int m : minima) {
+        double a = phi0 + (m - 1) * step, b = phi0 + (m + 1) * step;
+        double x1 = b - golden * (b - a), x2 = a + golden * (b - a);
+        Candidate c1 = evaluate(circle, x1, wrist, lu, lf, elbow, hand, l);
+        Candidate c2 = evaluate(circle, x2, wrist, lu, lf, elbow, hand, l);
+        tried += 2;
+        for (int it = 0; it < 40 && !found; ++it) {
+          for (const Candidate* c : {&c1, &c2}) {
+            if (c->total() == 0 && !found) {
+              chosen = *c;
+              found = true;
+            } else if (c->total() < closest.total()) {
+              closest = *c;
+            }
+          }
+          if (found) break;
+          if (c1.total() < c2.total()) {
+            b = x2;
+            x2 = x1;
+            c2 = c1;
+            x1 = b - golden * (b - a);
+            c1 = evaluate(circle, x1, wrist, lu, lf, elbow, hand, l);
+          } else {
+            a = x1;
+            x1 = x2;
+            c1 = c2;
+            x2 = a + golden * (b - a);
+            c2 = evaluate(circle, x2, wrist, lu, lf, elbow, hand, l);
+          }
+          ++tried;
+        }
+        if (found) break;
       }
     }
     if (!found) chosen = closest;

@@ -48,7 +48,7 @@ TEST(HumanArmIk, RoundTripOnRandomInLimitPostures) {
       ASSERT_LT(orientationError(reached, target), 1e-8);
     }
     // Every target came from an in-limit posture, so nearly all must be solved.
-    EXPECT_GE(solved, 0.99 * reachable) << (side == ArmSide::kRight ? "right" : "left");
+    EXPECT_GE(solved, 0.999 * reachable) << (side == ArmSide::kRight ? "right" : "left");
   }
 }
 
