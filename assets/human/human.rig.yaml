@@ -396,3 +396,5 @@ hands:  # contact geometry in each hand bone's frame
     finger_dir: [0, -1, 0]
     pinch_point: [0.028844, -0.124193, -0.069624]
     pinch_gap_m: -0.000512
+sites:  # frames on bones, bone frame at rest (model axes)
+  glasses_worn: {bone: head, offset: [0.04785, 0, 0.0769]}  # origin of ../props/glasses.glb when worn

@@ -11,8 +11,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [0.042718, 0.148648, 0.148955]
-        orientation_wxyz: [0.181593632, -0.331116825, -0.154687282, 0.912938796]
+        position: [0.057868, 0.150758, 0.148955]
+        orientation_wxyz: [0.261637537, -0.343502008, -0.124791335, 0.893296867]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 1
@@ -20,8 +20,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [0.045694, 0.195423, 0.090165]
-        orientation_wxyz: [0.092422241, -0.351733281, 0.089377389, 0.927228942]
+        position: [0.069041, 0.196277, 0.090165]
+        orientation_wxyz: [0.174079759, -0.34244844, 0.120140272, 0.915418822]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 2
@@ -29,8 +29,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [0.046405, 0.206596, 0.015817]
-        orientation_wxyz: [0.003047574, 0.348379696, -0.327351139, -0.878329967]
+        position: [0.07171, 0.207149, 0.015817]
+        orientation_wxyz: [0.074658732, -0.318057576, 0.356884517, 0.875156496]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 3
@@ -38,8 +38,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [0.04466, 0.179173, -0.054169]
-        orientation_wxyz: [0.098309702, 0.32128461, -0.54301645, -0.769574257]
+        position: [0.06516, 0.180462, -0.054169]
+        orientation_wxyz: [0.029850163, 0.271991615, -0.569307673, -0.775253702]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 4
@@ -47,8 +47,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [0.040927, 0.120501, -0.101039]
-        orientation_wxyz: [0.186872186, 0.272294508, -0.721676087, -0.608373333]
+        position: [0.051145, 0.123367, -0.101039]
+        orientation_wxyz: [0.132324819, 0.207389874, -0.742933452, -0.622518649]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 5
@@ -56,8 +56,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [0.031718, 0.149348, 0.148955]
-        orientation_wxyz: [0.181593632, -0.331116825, -0.154687282, 0.912938796]
+        position: [0.046868, 0.153458, 0.148955]
+        orientation_wxyz: [0.261637537, -0.343502008, -0.124791335, 0.893296867]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 6
@@ -65,8 +65,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [0.034694, 0.196123, 0.090165]
-        orientation_wxyz: [0.092422241, -0.351733281, 0.089377389, 0.927228942]
+        position: [0.058041, 0.198977, 0.090165]
+        orientation_wxyz: [0.174079759, -0.34244844, 0.120140272, 0.915418822]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 7
@@ -74,8 +74,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [0.035405, 0.207296, 0.015817]
-        orientation_wxyz: [0.003047574, 0.348379696, -0.327351139, -0.878329967]
+        position: [0.06071, 0.209849, 0.015817]
+        orientation_wxyz: [0.074658732, -0.318057576, 0.356884517, 0.875156496]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 8
@@ -83,8 +83,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [0.03366, 0.179873, -0.054169]
-        orientation_wxyz: [0.098309702, 0.32128461, -0.54301645, -0.769574257]
+        position: [0.05416, 0.183162, -0.054169]
+        orientation_wxyz: [0.029850163, 0.271991615, -0.569307673, -0.775253702]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 9
@@ -92,8 +92,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [0.029927, 0.121201, -0.101039]
-        orientation_wxyz: [0.186872186, 0.272294508, -0.721676087, -0.608373333]
+        position: [0.040145, 0.126067, -0.101039]
+        orientation_wxyz: [0.132324819, 0.207389874, -0.742933452, -0.622518649]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 10
@@ -101,8 +101,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [0.020718, 0.150048, 0.148955]
-        orientation_wxyz: [0.181593632, -0.331116825, -0.154687282, 0.912938796]
+        position: [0.035868, 0.156158, 0.148955]
+        orientation_wxyz: [0.261637537, -0.343502008, -0.124791335, 0.893296867]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 11
@@ -110,8 +110,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [0.023694, 0.196823, 0.090165]
-        orientation_wxyz: [0.092422241, -0.351733281, 0.089377389, 0.927228942]
+        position: [0.047041, 0.201677, 0.090165]
+        orientation_wxyz: [0.174079759, -0.34244844, 0.120140272, 0.915418822]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 12
@@ -119,8 +119,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [0.024405, 0.207996, 0.015817]
-        orientation_wxyz: [0.003047574, 0.348379696, -0.327351139, -0.878329967]
+        position: [0.04971, 0.212549, 0.015817]
+        orientation_wxyz: [0.074658732, -0.318057576, 0.356884517, 0.875156496]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 13
@@ -128,8 +128,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [0.02266, 0.180573, -0.054169]
-        orientation_wxyz: [0.098309702, 0.32128461, -0.54301645, -0.769574257]
+        position: [0.04316, 0.185862, -0.054169]
+        orientation_wxyz: [0.029850163, 0.271991615, -0.569307673, -0.775253702]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 14
@@ -137,8 +137,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [0.018927, 0.121901, -0.101039]
-        orientation_wxyz: [0.186872186, 0.272294508, -0.721676087, -0.608373333]
+        position: [0.029145, 0.128767, -0.101039]
+        orientation_wxyz: [0.132324819, 0.207389874, -0.742933452, -0.622518649]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 15
@@ -146,8 +146,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [0.009718, 0.150748, 0.148955]
-        orientation_wxyz: [0.181593632, -0.331116825, -0.154687282, 0.912938796]
+        position: [0.024868, 0.158858, 0.148955]
+        orientation_wxyz: [0.261637537, -0.343502008, -0.124791335, 0.893296867]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 16
@@ -155,8 +155,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [0.012694, 0.197523, 0.090165]
-        orientation_wxyz: [0.092422241, -0.351733281, 0.089377389, 0.927228942]
+        position: [0.036041, 0.204377, 0.090165]
+        orientation_wxyz: [0.174079759, -0.34244844, 0.120140272, 0.915418822]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 17
@@ -164,8 +164,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [0.013405, 0.208696, 0.015817]
-        orientation_wxyz: [0.003047574, 0.348379696, -0.327351139, -0.878329967]
+        position: [0.03871, 0.215249, 0.015817]
+        orientation_wxyz: [0.074658732, -0.318057576, 0.356884517, 0.875156496]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 18
@@ -173,8 +173,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [0.01166, 0.181273, -0.054169]
-        orientation_wxyz: [0.098309702, 0.32128461, -0.54301645, -0.769574257]
+        position: [0.03216, 0.188562, -0.054169]
+        orientation_wxyz: [0.029850163, 0.271991615, -0.569307673, -0.775253702]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 19
@@ -182,8 +182,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [0.007927, 0.122601, -0.101039]
-        orientation_wxyz: [0.186872186, 0.272294508, -0.721676087, -0.608373333]
+        position: [0.018145, 0.131467, -0.101039]
+        orientation_wxyz: [0.132324819, 0.207389874, -0.742933452, -0.622518649]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 20
@@ -191,8 +191,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [-0.001282, 0.151448, 0.148955]
-        orientation_wxyz: [0.181593632, -0.331116825, -0.154687282, 0.912938796]
+        position: [0.013868, 0.161558, 0.148955]
+        orientation_wxyz: [0.261637537, -0.343502008, -0.124791335, 0.893296867]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 21
@@ -200,8 +200,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [0.001694, 0.198223, 0.090165]
-        orientation_wxyz: [0.092422241, -0.351733281, 0.089377389, 0.927228942]
+        position: [0.025041, 0.207077, 0.090165]
+        orientation_wxyz: [0.174079759, -0.34244844, 0.120140272, 0.915418822]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 22
@@ -209,8 +209,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [0.002405, 0.209396, 0.015817]
-        orientation_wxyz: [0.003047574, 0.348379696, -0.327351139, -0.878329967]
+        position: [0.02771, 0.217949, 0.015817]
+        orientation_wxyz: [0.074658732, -0.318057576, 0.356884517, 0.875156496]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 23
@@ -218,8 +218,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [0.00066, 0.181973, -0.054169]
-        orientation_wxyz: [0.098309702, 0.32128461, -0.54301645, -0.769574257]
+        position: [0.02116, 0.191262, -0.054169]
+        orientation_wxyz: [0.029850163, 0.271991615, -0.569307673, -0.775253702]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 24
@@ -227,8 +227,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [-0.003073, 0.123301, -0.101039]
-        orientation_wxyz: [0.186872186, 0.272294508, -0.721676087, -0.608373333]
+        position: [0.007145, 0.134167, -0.101039]
+        orientation_wxyz: [0.132324819, 0.207389874, -0.742933452, -0.622518649]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 25
@@ -236,8 +236,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [-0.012282, 0.152148, 0.148955]
-        orientation_wxyz: [0.181593632, -0.331116825, -0.154687282, 0.912938796]
+        position: [0.002868, 0.164258, 0.148955]
+        orientation_wxyz: [0.261637537, -0.343502008, -0.124791335, 0.893296867]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 26
@@ -245,8 +245,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [-0.009306, 0.198923, 0.090165]
-        orientation_wxyz: [0.092422241, -0.351733281, 0.089377389, 0.927228942]
+        position: [0.014041, 0.209777, 0.090165]
+        orientation_wxyz: [0.174079759, -0.34244844, 0.120140272, 0.915418822]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 27
@@ -254,8 +254,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [-0.008595, 0.210096, 0.015817]
-        orientation_wxyz: [0.003047574, 0.348379696, -0.327351139, -0.878329967]
+        position: [0.01671, 0.220649, 0.015817]
+        orientation_wxyz: [0.074658732, -0.318057576, 0.356884517, 0.875156496]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 28
@@ -263,8 +263,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [-0.01034, 0.182673, -0.054169]
-        orientation_wxyz: [0.098309702, 0.32128461, -0.54301645, -0.769574257]
+        position: [0.01016, 0.193962, -0.054169]
+        orientation_wxyz: [0.029850163, 0.271991615, -0.569307673, -0.775253702]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 29
@@ -272,8 +272,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [-0.014073, 0.124001, -0.101039]
-        orientation_wxyz: [0.186872186, 0.272294508, -0.721676087, -0.608373333]
+        position: [-0.003855, 0.136867, -0.101039]
+        orientation_wxyz: [0.132324819, 0.207389874, -0.742933452, -0.622518649]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 30
@@ -281,8 +281,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [-0.023282, 0.152848, 0.148955]
-        orientation_wxyz: [0.181593632, -0.331116825, -0.154687282, 0.912938796]
+        position: [-0.008132, 0.166958, 0.148955]
+        orientation_wxyz: [0.261637537, -0.343502008, -0.124791335, 0.893296867]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 31
@@ -290,8 +290,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [-0.020306, 0.199623, 0.090165]
-        orientation_wxyz: [0.092422241, -0.351733281, 0.089377389, 0.927228942]
+        position: [0.003041, 0.212477, 0.090165]
+        orientation_wxyz: [0.174079759, -0.34244844, 0.120140272, 0.915418822]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 32
@@ -299,8 +299,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [-0.019595, 0.210796, 0.015817]
-        orientation_wxyz: [0.003047574, 0.348379696, -0.327351139, -0.878329967]
+        position: [0.00571, 0.223349, 0.015817]
+        orientation_wxyz: [0.074658732, -0.318057576, 0.356884517, 0.875156496]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 33
@@ -308,8 +308,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [-0.02134, 0.183373, -0.054169]
-        orientation_wxyz: [0.098309702, 0.32128461, -0.54301645, -0.769574257]
+        position: [-0.00084, 0.196662, -0.054169]
+        orientation_wxyz: [0.029850163, 0.271991615, -0.569307673, -0.775253702]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 34
@@ -317,8 +317,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [-0.025073, 0.124701, -0.101039]
-        orientation_wxyz: [0.186872186, 0.272294508, -0.721676087, -0.608373333]
+        position: [-0.014855, 0.139567, -0.101039]
+        orientation_wxyz: [0.132324819, 0.207389874, -0.742933452, -0.622518649]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 35
@@ -326,8 +326,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [0.03176, 0.023541, 0.148955]
-        orientation_wxyz: [0.123248227, -0.320624546, -0.175403556, 0.92262851]
+        position: [0.016739, 0.016806, 0.148955]
+        orientation_wxyz: [0.041152222, -0.303852042, -0.203077433, 0.929913968]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 36
@@ -335,8 +335,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [0.028784, 0.070317, 0.090165]
-        orientation_wxyz: [0.033349305, -0.35669942, 0.066859123, 0.93122672]
+        position: [0.005566, 0.062325, 0.090165]
+        orientation_wxyz: [0.049154868, 0.361215312, -0.035044505, -0.930526292]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 37
@@ -344,8 +344,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [0.028073, 0.081489, 0.015817]
-        orientation_wxyz: [0.058822317, 0.368465819, -0.304565463, -0.876363369]
+        position: [0.002898, 0.073197, 0.015817]
+        orientation_wxyz: [0.136112135, 0.393962356, -0.270778218, -0.867724787]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 38
@@ -353,8 +353,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [0.029818, 0.054066, -0.054169]
-        orientation_wxyz: [0.146985295, 0.35512188, -0.52151617, -0.761777302]
+        position: [0.009448, 0.046511, -0.054169]
+        orientation_wxyz: [0.213793584, 0.399861516, -0.488058842, -0.745789272]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 39
@@ -362,8 +362,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [0.033551, -0.004605, -0.101039]
-        orientation_wxyz: [0.225131469, 0.317576972, -0.702926412, -0.595277371]
+        position: [0.023462, -0.010585, -0.101039]
+        orientation_wxyz: [0.276905355, 0.378510774, -0.672079063, -0.57302945]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 40
@@ -371,8 +371,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [0.02076, 0.022841, 0.148955]
-        orientation_wxyz: [0.123248227, -0.320624546, -0.175403556, 0.92262851]
+        position: [0.005739, 0.014106, 0.148955]
+        orientation_wxyz: [0.041152222, -0.303852042, -0.203077433, 0.929913968]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 41
@@ -380,8 +380,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [0.017784, 0.069617, 0.090165]
-        orientation_wxyz: [0.033349305, -0.35669942, 0.066859123, 0.93122672]
+        position: [-0.005434, 0.059625, 0.090165]
+        orientation_wxyz: [0.049154868, 0.361215312, -0.035044505, -0.930526292]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 42
@@ -389,8 +389,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [0.017073, 0.080789, 0.015817]
-        orientation_wxyz: [0.058822317, 0.368465819, -0.304565463, -0.876363369]
+        position: [-0.008102, 0.070497, 0.015817]
+        orientation_wxyz: [0.136112135, 0.393962356, -0.270778218, -0.867724787]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 43
@@ -398,8 +398,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [0.018818, 0.053366, -0.054169]
-        orientation_wxyz: [0.146985295, 0.35512188, -0.52151617, -0.761777302]
+        position: [-0.001552, 0.043811, -0.054169]
+        orientation_wxyz: [0.213793584, 0.399861516, -0.488058842, -0.745789272]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 44
@@ -407,8 +407,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [0.022551, -0.005305, -0.101039]
-        orientation_wxyz: [0.225131469, 0.317576972, -0.702926412, -0.595277371]
+        position: [0.012462, -0.013285, -0.101039]
+        orientation_wxyz: [0.276905355, 0.378510774, -0.672079063, -0.57302945]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 45
@@ -416,8 +416,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [0.00976, 0.022141, 0.148955]
-        orientation_wxyz: [0.123248227, -0.320624546, -0.175403556, 0.92262851]
+        position: [-0.005261, 0.011406, 0.148955]
+        orientation_wxyz: [0.041152222, -0.303852042, -0.203077433, 0.929913968]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 46
@@ -425,8 +425,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [0.006784, 0.068917, 0.090165]
-        orientation_wxyz: [0.033349305, -0.35669942, 0.066859123, 0.93122672]
+        position: [-0.016434, 0.056925, 0.090165]
+        orientation_wxyz: [0.049154868, 0.361215312, -0.035044505, -0.930526292]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 47
@@ -434,8 +434,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [0.006073, 0.080089, 0.015817]
-        orientation_wxyz: [0.058822317, 0.368465819, -0.304565463, -0.876363369]
+        position: [-0.019102, 0.067797, 0.015817]
+        orientation_wxyz: [0.136112135, 0.393962356, -0.270778218, -0.867724787]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 48
@@ -443,8 +443,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [0.007818, 0.052666, -0.054169]
-        orientation_wxyz: [0.146985295, 0.35512188, -0.52151617, -0.761777302]
+        position: [-0.012552, 0.041111, -0.054169]
+        orientation_wxyz: [0.213793584, 0.399861516, -0.488058842, -0.745789272]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 49
@@ -452,8 +452,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [0.011551, -0.006005, -0.101039]
-        orientation_wxyz: [0.225131469, 0.317576972, -0.702926412, -0.595277371]
+        position: [0.001462, -0.015985, -0.101039]
+        orientation_wxyz: [0.276905355, 0.378510774, -0.672079063, -0.57302945]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 50
@@ -461,8 +461,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [-0.00124, 0.021441, 0.148955]
-        orientation_wxyz: [0.123248227, -0.320624546, -0.175403556, 0.92262851]
+        position: [-0.016261, 0.008706, 0.148955]
+        orientation_wxyz: [0.041152222, -0.303852042, -0.203077433, 0.929913968]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 51
@@ -470,8 +470,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [-0.004216, 0.068217, 0.090165]
-        orientation_wxyz: [0.033349305, -0.35669942, 0.066859123, 0.93122672]
+        position: [-0.027434, 0.054225, 0.090165]
+        orientation_wxyz: [0.049154868, 0.361215312, -0.035044505, -0.930526292]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 52
@@ -479,8 +479,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [-0.004927, 0.079389, 0.015817]
-        orientation_wxyz: [0.058822317, 0.368465819, -0.304565463, -0.876363369]
+        position: [-0.030102, 0.065097, 0.015817]
+        orientation_wxyz: [0.136112135, 0.393962356, -0.270778218, -0.867724787]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 53
@@ -488,8 +488,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [-0.003182, 0.051966, -0.054169]
-        orientation_wxyz: [0.146985295, 0.35512188, -0.52151617, -0.761777302]
+        position: [-0.023552, 0.038411, -0.054169]
+        orientation_wxyz: [0.213793584, 0.399861516, -0.488058842, -0.745789272]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 54
@@ -497,8 +497,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [0.000551, -0.006705, -0.101039]
-        orientation_wxyz: [0.225131469, 0.317576972, -0.702926412, -0.595277371]
+        position: [-0.009538, -0.018685, -0.101039]
+        orientation_wxyz: [0.276905355, 0.378510774, -0.672079063, -0.57302945]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 55
@@ -506,8 +506,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [-0.01224, 0.020741, 0.148955]
-        orientation_wxyz: [0.123248227, -0.320624546, -0.175403556, 0.92262851]
+        position: [-0.027261, 0.006006, 0.148955]
+        orientation_wxyz: [0.041152222, -0.303852042, -0.203077433, 0.929913968]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 56
@@ -515,8 +515,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [-0.015216, 0.067517, 0.090165]
-        orientation_wxyz: [0.033349305, -0.35669942, 0.066859123, 0.93122672]
+        position: [-0.038434, 0.051525, 0.090165]
+        orientation_wxyz: [0.049154868, 0.361215312, -0.035044505, -0.930526292]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 57
@@ -524,8 +524,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [-0.015927, 0.078689, 0.015817]
-        orientation_wxyz: [0.058822317, 0.368465819, -0.304565463, -0.876363369]
+        position: [-0.041102, 0.062397, 0.015817]
+        orientation_wxyz: [0.136112135, 0.393962356, -0.270778218, -0.867724787]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 58
@@ -533,8 +533,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [-0.014182, 0.051266, -0.054169]
-        orientation_wxyz: [0.146985295, 0.35512188, -0.52151617, -0.761777302]
+        position: [-0.034552, 0.035711, -0.054169]
+        orientation_wxyz: [0.213793584, 0.399861516, -0.488058842, -0.745789272]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 59
@@ -542,8 +542,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [-0.010449, -0.007405, -0.101039]
-        orientation_wxyz: [0.225131469, 0.317576972, -0.702926412, -0.595277371]
+        position: [-0.020538, -0.021385, -0.101039]
+        orientation_wxyz: [0.276905355, 0.378510774, -0.672079063, -0.57302945]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 60
@@ -551,8 +551,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [-0.02324, 0.020041, 0.148955]
-        orientation_wxyz: [0.123248227, -0.320624546, -0.175403556, 0.92262851]
+        position: [-0.038261, 0.003306, 0.148955]
+        orientation_wxyz: [0.041152222, -0.303852042, -0.203077433, 0.929913968]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 61
@@ -560,8 +560,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [-0.026216, 0.066817, 0.090165]
-        orientation_wxyz: [0.033349305, -0.35669942, 0.066859123, 0.93122672]
+        position: [-0.049434, 0.048825, 0.090165]
+        orientation_wxyz: [0.049154868, 0.361215312, -0.035044505, -0.930526292]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 62
@@ -569,8 +569,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [-0.026927, 0.077989, 0.015817]
-        orientation_wxyz: [0.058822317, 0.368465819, -0.304565463, -0.876363369]
+        position: [-0.052102, 0.059697, 0.015817]
+        orientation_wxyz: [0.136112135, 0.393962356, -0.270778218, -0.867724787]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 63
@@ -578,8 +578,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [-0.025182, 0.050566, -0.054169]
-        orientation_wxyz: [0.146985295, 0.35512188, -0.52151617, -0.761777302]
+        position: [-0.045552, 0.033011, -0.054169]
+        orientation_wxyz: [0.213793584, 0.399861516, -0.488058842, -0.745789272]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 64
@@ -587,8 +587,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [-0.021449, -0.008105, -0.101039]
-        orientation_wxyz: [0.225131469, 0.317576972, -0.702926412, -0.595277371]
+        position: [-0.031538, -0.024085, -0.101039]
+        orientation_wxyz: [0.276905355, 0.378510774, -0.672079063, -0.57302945]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 65
@@ -596,8 +596,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [-0.03424, 0.019341, 0.148955]
-        orientation_wxyz: [0.123248227, -0.320624546, -0.175403556, 0.92262851]
+        position: [-0.049261, 0.000606, 0.148955]
+        orientation_wxyz: [0.041152222, -0.303852042, -0.203077433, 0.929913968]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 66
@@ -605,8 +605,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [-0.037216, 0.066117, 0.090165]
-        orientation_wxyz: [0.033349305, -0.35669942, 0.066859123, 0.93122672]
+        position: [-0.060434, 0.046125, 0.090165]
+        orientation_wxyz: [0.049154868, 0.361215312, -0.035044505, -0.930526292]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 67
@@ -614,8 +614,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [-0.037927, 0.077289, 0.015817]
-        orientation_wxyz: [0.058822317, 0.368465819, -0.304565463, -0.876363369]
+        position: [-0.063102, 0.056997, 0.015817]
+        orientation_wxyz: [0.136112135, 0.393962356, -0.270778218, -0.867724787]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 68
@@ -623,8 +623,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [-0.036182, 0.049866, -0.054169]
-        orientation_wxyz: [0.146985295, 0.35512188, -0.52151617, -0.761777302]
+        position: [-0.056552, 0.030311, -0.054169]
+        orientation_wxyz: [0.213793584, 0.399861516, -0.488058842, -0.745789272]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 69
@@ -632,8 +632,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: left_hand
-        position: [-0.032449, -0.008805, -0.101039]
-        orientation_wxyz: [0.225131469, 0.317576972, -0.702926412, -0.595277371]
+        position: [-0.042538, -0.026785, -0.101039]
+        orientation_wxyz: [0.276905355, 0.378510774, -0.672079063, -0.57302945]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 70
@@ -965,8 +965,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [0.042718, -0.148648, 0.148955]
-        orientation_wxyz: [0.181593632, 0.331116825, -0.154687282, -0.912938796]
+        position: [0.057868, -0.150758, 0.148955]
+        orientation_wxyz: [0.261637537, 0.343502008, -0.124791335, -0.893296867]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 107
@@ -974,8 +974,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [0.045694, -0.195423, 0.090165]
-        orientation_wxyz: [0.092422241, 0.351733281, 0.089377389, -0.927228942]
+        position: [0.069041, -0.196277, 0.090165]
+        orientation_wxyz: [0.174079759, 0.34244844, 0.120140272, -0.915418822]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 108
@@ -983,8 +983,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [0.046405, -0.206596, 0.015817]
-        orientation_wxyz: [0.003047574, -0.348379696, -0.327351139, 0.878329967]
+        position: [0.07171, -0.207149, 0.015817]
+        orientation_wxyz: [0.074658732, 0.318057576, 0.356884517, -0.875156496]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 109
@@ -992,8 +992,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [0.04466, -0.179173, -0.054169]
-        orientation_wxyz: [0.098309702, -0.32128461, -0.54301645, 0.769574257]
+        position: [0.06516, -0.180462, -0.054169]
+        orientation_wxyz: [0.029850163, -0.271991615, -0.569307673, 0.775253702]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 110
@@ -1001,8 +1001,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [0.040927, -0.120501, -0.101039]
-        orientation_wxyz: [0.186872186, -0.272294508, -0.721676087, 0.608373333]
+        position: [0.051145, -0.123367, -0.101039]
+        orientation_wxyz: [0.132324819, -0.207389874, -0.742933452, 0.622518649]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 111
@@ -1010,8 +1010,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [0.031718, -0.149348, 0.148955]
-        orientation_wxyz: [0.181593632, 0.331116825, -0.154687282, -0.912938796]
+        position: [0.046868, -0.153458, 0.148955]
+        orientation_wxyz: [0.261637537, 0.343502008, -0.124791335, -0.893296867]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 112
@@ -1019,8 +1019,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [0.034694, -0.196123, 0.090165]
-        orientation_wxyz: [0.092422241, 0.351733281, 0.089377389, -0.927228942]
+        position: [0.058041, -0.198977, 0.090165]
+        orientation_wxyz: [0.174079759, 0.34244844, 0.120140272, -0.915418822]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 113
@@ -1028,8 +1028,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [0.035405, -0.207296, 0.015817]
-        orientation_wxyz: [0.003047574, -0.348379696, -0.327351139, 0.878329967]
+        position: [0.06071, -0.209849, 0.015817]
+        orientation_wxyz: [0.074658732, 0.318057576, 0.356884517, -0.875156496]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 114
@@ -1037,8 +1037,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [0.03366, -0.179873, -0.054169]
-        orientation_wxyz: [0.098309702, -0.32128461, -0.54301645, 0.769574257]
+        position: [0.05416, -0.183162, -0.054169]
+        orientation_wxyz: [0.029850163, -0.271991615, -0.569307673, 0.775253702]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 115
@@ -1046,8 +1046,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [0.029927, -0.121201, -0.101039]
-        orientation_wxyz: [0.186872186, -0.272294508, -0.721676087, 0.608373333]
+        position: [0.040145, -0.126067, -0.101039]
+        orientation_wxyz: [0.132324819, -0.207389874, -0.742933452, 0.622518649]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 116
@@ -1055,8 +1055,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [0.020718, -0.150048, 0.148955]
-        orientation_wxyz: [0.181593632, 0.331116825, -0.154687282, -0.912938796]
+        position: [0.035868, -0.156158, 0.148955]
+        orientation_wxyz: [0.261637537, 0.343502008, -0.124791335, -0.893296867]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 117
@@ -1064,8 +1064,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [0.023694, -0.196823, 0.090165]
-        orientation_wxyz: [0.092422241, 0.351733281, 0.089377389, -0.927228942]
+        position: [0.047041, -0.201677, 0.090165]
+        orientation_wxyz: [0.174079759, 0.34244844, 0.120140272, -0.915418822]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 118
@@ -1073,8 +1073,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [0.024405, -0.207996, 0.015817]
-        orientation_wxyz: [0.003047574, -0.348379696, -0.327351139, 0.878329967]
+        position: [0.04971, -0.212549, 0.015817]
+        orientation_wxyz: [0.074658732, 0.318057576, 0.356884517, -0.875156496]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 119
@@ -1082,8 +1082,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [0.02266, -0.180573, -0.054169]
-        orientation_wxyz: [0.098309702, -0.32128461, -0.54301645, 0.769574257]
+        position: [0.04316, -0.185862, -0.054169]
+        orientation_wxyz: [0.029850163, -0.271991615, -0.569307673, 0.775253702]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 120
@@ -1091,8 +1091,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [0.018927, -0.121901, -0.101039]
-        orientation_wxyz: [0.186872186, -0.272294508, -0.721676087, 0.608373333]
+        position: [0.029145, -0.128767, -0.101039]
+        orientation_wxyz: [0.132324819, -0.207389874, -0.742933452, 0.622518649]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 121
@@ -1100,8 +1100,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [0.009718, -0.150748, 0.148955]
-        orientation_wxyz: [0.181593632, 0.331116825, -0.154687282, -0.912938796]
+        position: [0.024868, -0.158858, 0.148955]
+        orientation_wxyz: [0.261637537, 0.343502008, -0.124791335, -0.893296867]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 122
@@ -1109,8 +1109,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [0.012694, -0.197523, 0.090165]
-        orientation_wxyz: [0.092422241, 0.351733281, 0.089377389, -0.927228942]
+        position: [0.036041, -0.204377, 0.090165]
+        orientation_wxyz: [0.174079759, 0.34244844, 0.120140272, -0.915418822]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 123
@@ -1118,8 +1118,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [0.013405, -0.208696, 0.015817]
-        orientation_wxyz: [0.003047574, -0.348379696, -0.327351139, 0.878329967]
+        position: [0.03871, -0.215249, 0.015817]
+        orientation_wxyz: [0.074658732, 0.318057576, 0.356884517, -0.875156496]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 124
@@ -1127,8 +1127,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [0.01166, -0.181273, -0.054169]
-        orientation_wxyz: [0.098309702, -0.32128461, -0.54301645, 0.769574257]
+        position: [0.03216, -0.188562, -0.054169]
+        orientation_wxyz: [0.029850163, -0.271991615, -0.569307673, 0.775253702]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 125
@@ -1136,8 +1136,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [0.007927, -0.122601, -0.101039]
-        orientation_wxyz: [0.186872186, -0.272294508, -0.721676087, 0.608373333]
+        position: [0.018145, -0.131467, -0.101039]
+        orientation_wxyz: [0.132324819, -0.207389874, -0.742933452, 0.622518649]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 126
@@ -1145,8 +1145,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [-0.001282, -0.151448, 0.148955]
-        orientation_wxyz: [0.181593632, 0.331116825, -0.154687282, -0.912938796]
+        position: [0.013868, -0.161558, 0.148955]
+        orientation_wxyz: [0.261637537, 0.343502008, -0.124791335, -0.893296867]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 127
@@ -1154,8 +1154,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [0.001694, -0.198223, 0.090165]
-        orientation_wxyz: [0.092422241, 0.351733281, 0.089377389, -0.927228942]
+        position: [0.025041, -0.207077, 0.090165]
+        orientation_wxyz: [0.174079759, 0.34244844, 0.120140272, -0.915418822]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 128
@@ -1163,8 +1163,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [0.002405, -0.209396, 0.015817]
-        orientation_wxyz: [0.003047574, -0.348379696, -0.327351139, 0.878329967]
+        position: [0.02771, -0.217949, 0.015817]
+        orientation_wxyz: [0.074658732, 0.318057576, 0.356884517, -0.875156496]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 129
@@ -1172,8 +1172,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [0.00066, -0.181973, -0.054169]
-        orientation_wxyz: [0.098309702, -0.32128461, -0.54301645, 0.769574257]
+        position: [0.02116, -0.191262, -0.054169]
+        orientation_wxyz: [0.029850163, -0.271991615, -0.569307673, 0.775253702]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 130
@@ -1181,8 +1181,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [-0.003073, -0.123301, -0.101039]
-        orientation_wxyz: [0.186872186, -0.272294508, -0.721676087, 0.608373333]
+        position: [0.007145, -0.134167, -0.101039]
+        orientation_wxyz: [0.132324819, -0.207389874, -0.742933452, 0.622518649]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 131
@@ -1190,8 +1190,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [-0.012282, -0.152148, 0.148955]
-        orientation_wxyz: [0.181593632, 0.331116825, -0.154687282, -0.912938796]
+        position: [0.002868, -0.164258, 0.148955]
+        orientation_wxyz: [0.261637537, 0.343502008, -0.124791335, -0.893296867]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 132
@@ -1199,8 +1199,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [-0.009306, -0.198923, 0.090165]
-        orientation_wxyz: [0.092422241, 0.351733281, 0.089377389, -0.927228942]
+        position: [0.014041, -0.209777, 0.090165]
+        orientation_wxyz: [0.174079759, 0.34244844, 0.120140272, -0.915418822]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 133
@@ -1208,8 +1208,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [-0.008595, -0.210096, 0.015817]
-        orientation_wxyz: [0.003047574, -0.348379696, -0.327351139, 0.878329967]
+        position: [0.01671, -0.220649, 0.015817]
+        orientation_wxyz: [0.074658732, 0.318057576, 0.356884517, -0.875156496]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 134
@@ -1217,8 +1217,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [-0.01034, -0.182673, -0.054169]
-        orientation_wxyz: [0.098309702, -0.32128461, -0.54301645, 0.769574257]
+        position: [0.01016, -0.193962, -0.054169]
+        orientation_wxyz: [0.029850163, -0.271991615, -0.569307673, 0.775253702]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 135
@@ -1226,8 +1226,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [-0.014073, -0.124001, -0.101039]
-        orientation_wxyz: [0.186872186, -0.272294508, -0.721676087, 0.608373333]
+        position: [-0.003855, -0.136867, -0.101039]
+        orientation_wxyz: [0.132324819, -0.207389874, -0.742933452, 0.622518649]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 136
@@ -1235,8 +1235,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [-0.023282, -0.152848, 0.148955]
-        orientation_wxyz: [0.181593632, 0.331116825, -0.154687282, -0.912938796]
+        position: [-0.008132, -0.166958, 0.148955]
+        orientation_wxyz: [0.261637537, 0.343502008, -0.124791335, -0.893296867]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 137
@@ -1244,8 +1244,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [-0.020306, -0.199623, 0.090165]
-        orientation_wxyz: [0.092422241, 0.351733281, 0.089377389, -0.927228942]
+        position: [0.003041, -0.212477, 0.090165]
+        orientation_wxyz: [0.174079759, 0.34244844, 0.120140272, -0.915418822]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 138
@@ -1253,8 +1253,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [-0.019595, -0.210796, 0.015817]
-        orientation_wxyz: [0.003047574, -0.348379696, -0.327351139, 0.878329967]
+        position: [0.00571, -0.223349, 0.015817]
+        orientation_wxyz: [0.074658732, 0.318057576, 0.356884517, -0.875156496]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 139
@@ -1262,8 +1262,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [-0.02134, -0.183373, -0.054169]
-        orientation_wxyz: [0.098309702, -0.32128461, -0.54301645, 0.769574257]
+        position: [-0.00084, -0.196662, -0.054169]
+        orientation_wxyz: [0.029850163, -0.271991615, -0.569307673, 0.775253702]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 140
@@ -1271,8 +1271,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [-0.025073, -0.124701, -0.101039]
-        orientation_wxyz: [0.186872186, -0.272294508, -0.721676087, 0.608373333]
+        position: [-0.014855, -0.139567, -0.101039]
+        orientation_wxyz: [0.132324819, -0.207389874, -0.742933452, 0.622518649]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 141
@@ -1280,8 +1280,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [0.03176, -0.023541, 0.148955]
-        orientation_wxyz: [0.123248227, 0.320624546, -0.175403556, -0.92262851]
+        position: [0.016739, -0.016806, 0.148955]
+        orientation_wxyz: [0.041152222, 0.303852042, -0.203077433, -0.929913968]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 142
@@ -1289,8 +1289,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [0.028784, -0.070317, 0.090165]
-        orientation_wxyz: [0.033349305, 0.35669942, 0.066859123, -0.93122672]
+        position: [0.005566, -0.062325, 0.090165]
+        orientation_wxyz: [0.049154868, -0.361215312, -0.035044505, 0.930526292]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 143
@@ -1298,8 +1298,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [0.028073, -0.081489, 0.015817]
-        orientation_wxyz: [0.058822317, -0.368465819, -0.304565463, 0.876363369]
+        position: [0.002898, -0.073197, 0.015817]
+        orientation_wxyz: [0.136112135, -0.393962356, -0.270778218, 0.867724787]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 144
@@ -1307,8 +1307,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [0.029818, -0.054066, -0.054169]
-        orientation_wxyz: [0.146985295, -0.35512188, -0.52151617, 0.761777302]
+        position: [0.009448, -0.046511, -0.054169]
+        orientation_wxyz: [0.213793584, -0.399861516, -0.488058842, 0.745789272]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 145
@@ -1316,8 +1316,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [0.033551, 0.004605, -0.101039]
-        orientation_wxyz: [0.225131469, -0.317576972, -0.702926412, 0.595277371]
+        position: [0.023462, 0.010585, -0.101039]
+        orientation_wxyz: [0.276905355, -0.378510774, -0.672079063, 0.57302945]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 146
@@ -1325,8 +1325,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [0.02076, -0.022841, 0.148955]
-        orientation_wxyz: [0.123248227, 0.320624546, -0.175403556, -0.92262851]
+        position: [0.005739, -0.014106, 0.148955]
+        orientation_wxyz: [0.041152222, 0.303852042, -0.203077433, -0.929913968]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 147
@@ -1334,8 +1334,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [0.017784, -0.069617, 0.090165]
-        orientation_wxyz: [0.033349305, 0.35669942, 0.066859123, -0.93122672]
+        position: [-0.005434, -0.059625, 0.090165]
+        orientation_wxyz: [0.049154868, -0.361215312, -0.035044505, 0.930526292]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 148
@@ -1343,8 +1343,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [0.017073, -0.080789, 0.015817]
-        orientation_wxyz: [0.058822317, -0.368465819, -0.304565463, 0.876363369]
+        position: [-0.008102, -0.070497, 0.015817]
+        orientation_wxyz: [0.136112135, -0.393962356, -0.270778218, 0.867724787]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 149
@@ -1352,8 +1352,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [0.018818, -0.053366, -0.054169]
-        orientation_wxyz: [0.146985295, -0.35512188, -0.52151617, 0.761777302]
+        position: [-0.001552, -0.043811, -0.054169]
+        orientation_wxyz: [0.213793584, -0.399861516, -0.488058842, 0.745789272]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 150
@@ -1361,8 +1361,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [0.022551, 0.005305, -0.101039]
-        orientation_wxyz: [0.225131469, -0.317576972, -0.702926412, 0.595277371]
+        position: [0.012462, 0.013285, -0.101039]
+        orientation_wxyz: [0.276905355, -0.378510774, -0.672079063, 0.57302945]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 151
@@ -1370,8 +1370,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [0.00976, -0.022141, 0.148955]
-        orientation_wxyz: [0.123248227, 0.320624546, -0.175403556, -0.92262851]
+        position: [-0.005261, -0.011406, 0.148955]
+        orientation_wxyz: [0.041152222, 0.303852042, -0.203077433, -0.929913968]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 152
@@ -1379,8 +1379,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [0.006784, -0.068917, 0.090165]
-        orientation_wxyz: [0.033349305, 0.35669942, 0.066859123, -0.93122672]
+        position: [-0.016434, -0.056925, 0.090165]
+        orientation_wxyz: [0.049154868, -0.361215312, -0.035044505, 0.930526292]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 153
@@ -1388,8 +1388,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [0.006073, -0.080089, 0.015817]
-        orientation_wxyz: [0.058822317, -0.368465819, -0.304565463, 0.876363369]
+        position: [-0.019102, -0.067797, 0.015817]
+        orientation_wxyz: [0.136112135, -0.393962356, -0.270778218, 0.867724787]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 154
@@ -1397,8 +1397,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [0.007818, -0.052666, -0.054169]
-        orientation_wxyz: [0.146985295, -0.35512188, -0.52151617, 0.761777302]
+        position: [-0.012552, -0.041111, -0.054169]
+        orientation_wxyz: [0.213793584, -0.399861516, -0.488058842, 0.745789272]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 155
@@ -1406,8 +1406,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [0.011551, 0.006005, -0.101039]
-        orientation_wxyz: [0.225131469, -0.317576972, -0.702926412, 0.595277371]
+        position: [0.001462, 0.015985, -0.101039]
+        orientation_wxyz: [0.276905355, -0.378510774, -0.672079063, 0.57302945]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 156
@@ -1415,8 +1415,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [-0.00124, -0.021441, 0.148955]
-        orientation_wxyz: [0.123248227, 0.320624546, -0.175403556, -0.92262851]
+        position: [-0.016261, -0.008706, 0.148955]
+        orientation_wxyz: [0.041152222, 0.303852042, -0.203077433, -0.929913968]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 157
@@ -1424,8 +1424,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [-0.004216, -0.068217, 0.090165]
-        orientation_wxyz: [0.033349305, 0.35669942, 0.066859123, -0.93122672]
+        position: [-0.027434, -0.054225, 0.090165]
+        orientation_wxyz: [0.049154868, -0.361215312, -0.035044505, 0.930526292]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 158
@@ -1433,8 +1433,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [-0.004927, -0.079389, 0.015817]
-        orientation_wxyz: [0.058822317, -0.368465819, -0.304565463, 0.876363369]
+        position: [-0.030102, -0.065097, 0.015817]
+        orientation_wxyz: [0.136112135, -0.393962356, -0.270778218, 0.867724787]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 159
@@ -1442,8 +1442,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [-0.003182, -0.051966, -0.054169]
-        orientation_wxyz: [0.146985295, -0.35512188, -0.52151617, 0.761777302]
+        position: [-0.023552, -0.038411, -0.054169]
+        orientation_wxyz: [0.213793584, -0.399861516, -0.488058842, 0.745789272]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 160
@@ -1451,8 +1451,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [0.000551, 0.006705, -0.101039]
-        orientation_wxyz: [0.225131469, -0.317576972, -0.702926412, 0.595277371]
+        position: [-0.009538, 0.018685, -0.101039]
+        orientation_wxyz: [0.276905355, -0.378510774, -0.672079063, 0.57302945]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 161
@@ -1460,8 +1460,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [-0.01224, -0.020741, 0.148955]
-        orientation_wxyz: [0.123248227, 0.320624546, -0.175403556, -0.92262851]
+        position: [-0.027261, -0.006006, 0.148955]
+        orientation_wxyz: [0.041152222, 0.303852042, -0.203077433, -0.929913968]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 162
@@ -1469,8 +1469,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [-0.015216, -0.067517, 0.090165]
-        orientation_wxyz: [0.033349305, 0.35669942, 0.066859123, -0.93122672]
+        position: [-0.038434, -0.051525, 0.090165]
+        orientation_wxyz: [0.049154868, -0.361215312, -0.035044505, 0.930526292]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 163
@@ -1478,8 +1478,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [-0.015927, -0.078689, 0.015817]
-        orientation_wxyz: [0.058822317, -0.368465819, -0.304565463, 0.876363369]
+        position: [-0.041102, -0.062397, 0.015817]
+        orientation_wxyz: [0.136112135, -0.393962356, -0.270778218, 0.867724787]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 164
@@ -1487,8 +1487,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [-0.014182, -0.051266, -0.054169]
-        orientation_wxyz: [0.146985295, -0.35512188, -0.52151617, 0.761777302]
+        position: [-0.034552, -0.035711, -0.054169]
+        orientation_wxyz: [0.213793584, -0.399861516, -0.488058842, 0.745789272]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 165
@@ -1496,8 +1496,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [-0.010449, 0.007405, -0.101039]
-        orientation_wxyz: [0.225131469, -0.317576972, -0.702926412, 0.595277371]
+        position: [-0.020538, 0.021385, -0.101039]
+        orientation_wxyz: [0.276905355, -0.378510774, -0.672079063, 0.57302945]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 166
@@ -1505,8 +1505,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [-0.02324, -0.020041, 0.148955]
-        orientation_wxyz: [0.123248227, 0.320624546, -0.175403556, -0.92262851]
+        position: [-0.038261, -0.003306, 0.148955]
+        orientation_wxyz: [0.041152222, 0.303852042, -0.203077433, -0.929913968]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 167
@@ -1514,8 +1514,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [-0.026216, -0.066817, 0.090165]
-        orientation_wxyz: [0.033349305, 0.35669942, 0.066859123, -0.93122672]
+        position: [-0.049434, -0.048825, 0.090165]
+        orientation_wxyz: [0.049154868, -0.361215312, -0.035044505, 0.930526292]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 168
@@ -1523,8 +1523,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [-0.026927, -0.077989, 0.015817]
-        orientation_wxyz: [0.058822317, -0.368465819, -0.304565463, 0.876363369]
+        position: [-0.052102, -0.059697, 0.015817]
+        orientation_wxyz: [0.136112135, -0.393962356, -0.270778218, 0.867724787]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 169
@@ -1532,8 +1532,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [-0.025182, -0.050566, -0.054169]
-        orientation_wxyz: [0.146985295, -0.35512188, -0.52151617, 0.761777302]
+        position: [-0.045552, -0.033011, -0.054169]
+        orientation_wxyz: [0.213793584, -0.399861516, -0.488058842, 0.745789272]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 170
@@ -1541,8 +1541,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [-0.021449, 0.008105, -0.101039]
-        orientation_wxyz: [0.225131469, -0.317576972, -0.702926412, 0.595277371]
+        position: [-0.031538, 0.024085, -0.101039]
+        orientation_wxyz: [0.276905355, -0.378510774, -0.672079063, 0.57302945]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 171
@@ -1550,8 +1550,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [-0.03424, -0.019341, 0.148955]
-        orientation_wxyz: [0.123248227, 0.320624546, -0.175403556, -0.92262851]
+        position: [-0.049261, -0.000606, 0.148955]
+        orientation_wxyz: [0.041152222, 0.303852042, -0.203077433, -0.929913968]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 172
@@ -1559,8 +1559,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [-0.037216, -0.066117, 0.090165]
-        orientation_wxyz: [0.033349305, 0.35669942, 0.066859123, -0.93122672]
+        position: [-0.060434, -0.046125, 0.090165]
+        orientation_wxyz: [0.049154868, -0.361215312, -0.035044505, 0.930526292]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 173
@@ -1568,8 +1568,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [-0.037927, -0.077289, 0.015817]
-        orientation_wxyz: [0.058822317, -0.368465819, -0.304565463, 0.876363369]
+        position: [-0.063102, -0.056997, 0.015817]
+        orientation_wxyz: [0.136112135, -0.393962356, -0.270778218, 0.867724787]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 174
@@ -1577,8 +1577,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [-0.036182, -0.049866, -0.054169]
-        orientation_wxyz: [0.146985295, -0.35512188, -0.52151617, 0.761777302]
+        position: [-0.056552, -0.030311, -0.054169]
+        orientation_wxyz: [0.213793584, -0.399861516, -0.488058842, 0.745789272]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 175
@@ -1586,8 +1586,8 @@ grasps:
     family: temple_pinch
     effectors:
       - effector: right_hand
-        position: [-0.032449, 0.008805, -0.101039]
-        orientation_wxyz: [0.225131469, -0.317576972, -0.702926412, 0.595277371]
+        position: [-0.042538, 0.026785, -0.101039]
+        orientation_wxyz: [0.276905355, -0.378510774, -0.672079063, 0.57302945]
         posture: pinch
         fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 176

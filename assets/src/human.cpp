@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include "assets/src/props.hpp"
 #include "assets/src/surface_nets.hpp"
 #include "assets/src/text.hpp"
 
@@ -899,6 +900,17 @@ std::string generateHuman(const std::string& assets_dir, std::string& report) {
       << "    finger_dir: " << vec(c.finger_dir) << "\n"
       << "    pinch_point: " << vec(c.pinch_point) << "\n"
       << "    pinch_gap_m: " << num(c.pinch_gap_m) << "\n";
+  }
+  // Where worn glasses sit: lens centres level with the eyes, the lens plane 12 mm in front of
+  // the eyeballs' front; expressed as the glasses' origin in the head bone's frame.
+  {
+    const GlassesGeometry g = glassesGeometry();
+    const Vector3d eyes_front(0.084 + 0.0125, 0.0, 1.288);
+    const Vector3d lens_centre_model = eyes_front + Vector3d(0.012, 0, 0);
+    const Vector3d origin_model = lens_centre_model - g.lens_centre;
+    y << "sites:  # frames on bones, bone frame at rest (model axes)\n"
+      << "  glasses_worn: {bone: head, offset: " << vec(origin_model - sk.bones[static_cast<std::size_t>(sk.find("head"))].head)
+      << "}  # origin of ../props/glasses.glb when worn\n";
   }
   const std::string rig = assets_dir + "/human/human.rig.yaml";
   if (std::string e = writeText(rig, y.str()); !e.empty()) return e;

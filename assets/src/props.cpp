@@ -98,7 +98,7 @@ GlassesGeometry glassesBeforeShift() {
     g.rims.push_back(rim);
     // Temple: from the hinge at the outer top of the rim, back, then down to the table.
     std::vector<Vector3d> temple;
-    const double y0 = side * (kLensCentreY + kLensHalfW + 0.002), y1 = side * (kLensCentreY + kLensHalfW + 0.009);
+    const double y0 = side * (kLensCentreY + kLensHalfW + 0.002), y1 = side * (kLensCentreY + kLensHalfW + 0.029);
     const double zt = zc + 0.011;
     for (int i = 0; i <= 10; ++i) {
       const double t = i / 10.0;
@@ -117,6 +117,7 @@ GlassesGeometry glassesBeforeShift() {
     g.bridge.emplace_back(0.001, y, zc + 0.004 + 0.007 * std::sin(kPi * t));
   }
   g.bridge_centre = g.bridge[4];
+  g.lens_centre = Vector3d(0, 0, zc);
   return g;
 }
 
@@ -146,6 +147,7 @@ GlassesGeometry glassesGeometry() {
     for (auto& p : l) p += s;
   for (auto& p : g.bridge) p += s;
   g.bridge_centre += s;
+  g.lens_centre += s;
   return g;
 }
 

@@ -17,6 +17,7 @@ struct GlassesGeometry {
   std::vector<std::vector<Eigen::Vector3d>> temples;  // two open polylines, hinge to tip
   std::vector<Eigen::Vector3d> bridge;                // open polyline between the rims
   Eigen::Vector3d bridge_centre;                      // the point that sits on the nose
+  Eigen::Vector3d lens_centre;                        // midway between the two lens centres
 };
 // The glasses, in their object frame.
 GlassesGeometry glassesGeometry();
