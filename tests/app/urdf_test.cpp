@@ -61,6 +61,32 @@ TEST(Urdf, TreeMatchesTheDhDescriptionAndSupportsClosedFormIk) {
   EXPECT_TRUE(planner::extractSixRGeometry(urdf_chain, geometry).ok());
 }
 
+// The shipped robot (assets/robots/arm6, written by the asset generator) must keep the
+// PUMA-like form the closed-form IK needs, from its base to the gripper's tool frame.
+TEST(Urdf, ShippedArm6HasAClosedFormIk) {
+  const UrdfRobot robot =
+      parseUrdfFile(std::string(INTENT_SOURCE_DIR) + "/assets/robots/arm6/arm6.urdf");
+  const planner::KinematicTree tree = toKinematicTree(robot);
+  EXPECT_EQ(tree.dof(), 9);  // 6 arm joints + a 3-DOF gripper
+  const int tip = tree.findLink("tool") >= 0 ? tree.findLink("tool") : tree.findLink("link6");
+  const planner::KinematicChain chain(tree, 0, tip);
+  ASSERT_EQ(chain.dof(), 6);
+  planner::SixRGeometry geometry;
+  const planner::Status status = planner::extractSixRGeometry(chain, geometry);
+  ASSERT_TRUE(status.ok()) << status.message;
+  const planner::SixRIk ik(geometry);
+  planner::Random rng(6);
+  for (int i = 0; i < 200; ++i) {
+    Eigen::VectorXd q0(6);
+    for (int j = 0; j < 6; ++j)
+      q0[j] = rng.uniform(chain.lowerLimits()[j], chain.upperLimits()[j]);
+    planner::SixRSolutions solutions;
+    ik.solveAll(chain.tipPose(q0), planner::Vector6d(q0), solutions);
+    ASSERT_GE(solutions.count, 1);
+    EXPECT_TRUE(chain.tipPose(solutions.q[0]).isApprox(chain.tipPose(q0), 1e-9));
+  }
+}
+
 TEST(Urdf, ErrorsNameTheFileAndTheElement) {
   try {
     parseUrdfFile(kData + "floating_joint.urdf");

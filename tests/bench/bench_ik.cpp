@@ -23,6 +23,8 @@
 #include <string>
 #include <vector>
 
+#include "app/diagnostic.hpp"
+#include "app/urdf.hpp"
 #include "planner/common/random.hpp"
 #include "planner/ik/dls_ik.hpp"
 #include "planner/ik/human_arm_ik.hpp"
@@ -192,6 +194,51 @@ void runKdl(const std::string& arm, const KinematicChain& chain,
   }
 }
 
+// The 6R closed form (all solutions timed), DLS and KDL on one PUMA-like chain.
+bool benchSixR(const std::string& arm, const KinematicChain& chain, int poses, std::uint64_t seed,
+               bool nr_jl) {
+  using namespace intent::planner;
+  const std::vector<Eigen::Isometry3d> targets = randomTargets(chain, poses, seed);
+  SixRGeometry geometry;
+  if (!extractSixRGeometry(chain, geometry).ok()) return false;
+  const SixRIk ik(geometry);
+  const Vector6d middle = Vector6d(0.5 * (chain.lowerLimits() + chain.upperLimits()));
+  SixRSolutions solutions;
+  double worst_all = 0;
+  long total_solutions = 0;
+  Result closed = run("intent_six_r_closed_form", arm, chain, targets,
+                      [&](const Eigen::Isometry3d& t, Eigen::VectorXd& q) {
+                        ik.solveAll(t, middle, solutions);
+                        if (solutions.count == 0) return false;
+                        q = solutions.q[0];
+                        return true;
+                      });
+  // Accuracy of every returned solution (outside the timed loop).
+  for (const Eigen::Isometry3d& t : targets) {
+    ik.solveAll(t, middle, solutions);
+    total_solutions += solutions.count;
+    for (int k = 0; k < solutions.count; ++k) {
+      const Eigen::Isometry3d reached = chain.tipPose(solutions.q[k]);
+      worst_all = std::max(
+          worst_all, (reached.translation() - t.translation()).norm() +
+                         Eigen::AngleAxisd(reached.linear().transpose() * t.linear()).angle());
+    }
+  }
+  char extra[160];
+  std::snprintf(
+      extra, sizeof extra,
+      ",\"timed\":\"all solutions\",\"mean_solutions\":%.3f,\"max_error_all_solutions\":%.3g",
+      static_cast<double>(total_solutions) / std::max(1, poses), worst_all);
+  closed.extra = extra;
+  print(closed);
+  const DlsIk dls(chain);
+  print(run("intent_dls", arm, chain, targets, [&](const Eigen::Isometry3d& t, Eigen::VectorXd& q) {
+    return dls.solve(t, Eigen::VectorXd(middle), q).ok();
+  }));
+  runKdl(arm, chain, targets, nr_jl);
+  return true;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -239,49 +286,22 @@ int main(int argc, char** argv) {
     runKdl("human_arm_7dof", chain, targets, nr_jl);
   }
 
-  // The PUMA 560 (Craig's geometry, manual limits).
+  // The PUMA 560 (Craig's geometry, manual limits), built from its DH numbers.
   {
     const KinematicTree tree = buildPumaTree(PumaParameters::puma560());
     const KinematicChain chain(tree, 0, tree.findLink("arm_flange"));
-    const std::vector<Eigen::Isometry3d> targets = randomTargets(chain, poses, seed + 1);
-    SixRGeometry geometry;
-    if (!extractSixRGeometry(chain, geometry).ok()) return 1;
-    const SixRIk ik(geometry);
-    const Vector6d middle = Vector6d(0.5 * (chain.lowerLimits() + chain.upperLimits()));
-    SixRSolutions solutions;
-    double worst_all = 0;
-    long total_solutions = 0;
-    Result closed = run("intent_six_r_closed_form", "puma560", chain, targets,
-                        [&](const Eigen::Isometry3d& t, Eigen::VectorXd& q) {
-                          ik.solveAll(t, middle, solutions);
-                          if (solutions.count == 0) return false;
-                          q = solutions.q[0];
-                          return true;
-                        });
-    // Accuracy of every returned solution (outside the timed loop).
-    for (const Eigen::Isometry3d& t : targets) {
-      ik.solveAll(t, middle, solutions);
-      total_solutions += solutions.count;
-      for (int k = 0; k < solutions.count; ++k) {
-        const Eigen::Isometry3d reached = chain.tipPose(solutions.q[k]);
-        worst_all = std::max(
-            worst_all, (reached.translation() - t.translation()).norm() +
-                           Eigen::AngleAxisd(reached.linear().transpose() * t.linear()).angle());
-      }
+    if (!benchSixR("puma560", chain, poses, seed + 1, nr_jl)) return 1;
+  }
+  // The shipped robot, read from its URDF (base_link -> tool frame between the fingers).
+  {
+    const std::string path = std::string(INTENT_SOURCE_DIR) + "/assets/robots/arm6/arm6.urdf";
+    try {
+      const KinematicTree tree = intent::app::toKinematicTree(intent::app::parseUrdfFile(path));
+      const KinematicChain chain(tree, 0, tree.findLink("tool"));
+      if (!benchSixR("arm6_urdf", chain, poses, seed + 2, nr_jl)) return 1;
+    } catch (const intent::app::InputError& e) {
+      std::fprintf(stderr, "bench_ik: arm6 skipped: %s\n", e.format().c_str());
     }
-    char extra[160];
-    std::snprintf(
-        extra, sizeof extra,
-        ",\"timed\":\"all solutions\",\"mean_solutions\":%.3f,\"max_error_all_solutions\":%.3g",
-        static_cast<double>(total_solutions) / std::max(1, poses), worst_all);
-    closed.extra = extra;
-    print(closed);
-    const DlsIk dls(chain);
-    print(run("intent_dls", "puma560", chain, targets,
-              [&](const Eigen::Isometry3d& t, Eigen::VectorXd& q) {
-                return dls.solve(t, Eigen::VectorXd(middle), q).ok();
-              }));
-    runKdl("puma560", chain, targets, nr_jl);
   }
   return 0;
 }
