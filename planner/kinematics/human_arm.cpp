@@ -19,6 +19,33 @@ HumanArmParameters HumanArmParameters::fromStature(double stature_m, ArmSide sid
   return p;
 }
 
+HumanArmParameters HumanArmParameters::fromRestPose(ArmSide side, const Eigen::Vector3d& shoulder,
+                                                    const Eigen::Vector3d& elbow,
+                                                    const Eigen::Vector3d& wrist,
+                                                    const Eigen::Vector3d& hand_end,
+                                                    const Eigen::Vector3d& body_up,
+                                                    const Eigen::Vector3d& body_forward) {
+  HumanArmParameters p;
+  p.side = side;
+  p.upper_arm_length_m = (elbow - shoulder).norm();
+  p.forearm_length_m = (wrist - elbow).norm();
+  p.hand_length_m = (hand_end - wrist).norm();
+  // Orthonormal shoulder frame: z = up, y = forward made perpendicular to up, x = y x z.
+  const Eigen::Vector3d z = body_up.normalized();
+  const Eigen::Vector3d y = (body_forward - body_forward.dot(z) * z);
+  if (!(y.norm() > 1e-9) || !(body_up.norm() > 1e-9))
+    throw std::invalid_argument("HumanArm: body up and forward directions are degenerate");
+  Eigen::Matrix3d r;
+  r.col(1) = y.normalized();
+  r.col(2) = z;
+  r.col(0) = r.col(1).cross(r.col(2));
+  p.parent_from_shoulder.linear() = r;
+  p.parent_from_shoulder.translation() = shoulder;
+  if (!(p.upper_arm_length_m > 0 && p.forearm_length_m > 0 && p.hand_length_m > 0))
+    throw std::invalid_argument("HumanArm: rest-pose joints coincide");
+  return p;
+}
+
 Eigen::Matrix3d HumanArm::mirror() const {
   Eigen::Matrix3d m = Eigen::Matrix3d::Identity();
   if (parameters_.side == ArmSide::kLeft) m(0, 0) = -1;

@@ -50,6 +50,15 @@ struct HumanArmParameters {
   // Segment lengths from stature by Winter's fractions (REFERENCE §2).
   static HumanArmParameters fromStature(double stature_m, ArmSide side,
                                         const Eigen::Isometry3d& parent_from_shoulder);
+  // From a skeleton's rest pose, all points in the parent (torso) frame: the shoulder,
+  // elbow and wrist joint centres and the end of the hand (middle fingertip), plus the
+  // body's up and forward directions (the shoulder frame's z and y; x = forward x up).
+  // Throws std::invalid_argument for degenerate input.
+  static HumanArmParameters fromRestPose(ArmSide side, const Eigen::Vector3d& shoulder,
+                                         const Eigen::Vector3d& elbow, const Eigen::Vector3d& wrist,
+                                         const Eigen::Vector3d& hand_end,
+                                         const Eigen::Vector3d& body_up,
+                                         const Eigen::Vector3d& body_forward);
 };
 
 // The Soechting-Flanders generalised arm coordinates [rad] (REFERENCE §1).

@@ -126,6 +126,28 @@ TEST(HumanArmIk, ReportsUnreachableTargets) {
   EXPECT_EQ(ik.solve(near, solution).code, StatusCode::kJointLimits);
 }
 
+// A hand bent back towards the shoulder needs more wrist deflection than the limits give
+// at every swivel angle: the IK says so instead of answering outside the limits.
+TEST(HumanArmIk, InfeasibleHandOrientationIsAJointLimitFailure) {
+  const HumanArm arm(
+      HumanArmParameters::fromStature(1.75, ArmSide::kRight, Eigen::Isometry3d::Identity()));
+  const HumanArmIk ik(arm);
+  Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
+  target.translation() = Eigen::Vector3d(0.1, 0.4, 0.0);
+  // The fingers (hand -z) point from the wrist back at the shoulder.
+  const Eigen::Vector3d fingers = -target.translation().normalized();
+  target.linear() =
+      Eigen::Quaterniond::FromTwoVectors(-Eigen::Vector3d::UnitZ(), fingers).toRotationMatrix();
+  HumanArmIkSolution solution;
+  const Status status = ik.solve(target, solution);
+  EXPECT_EQ(status.code, StatusCode::kJointLimits) << status.message;
+  EXPECT_GT(solution.swivel_candidates, 100);  // the whole swivel circle was tried
+  // The same position with the hand continuing the forearm's line is fine.
+  target.linear() =
+      Eigen::Quaterniond::FromTwoVectors(-Eigen::Vector3d::UnitZ(), -fingers).toRotationMatrix();
+  EXPECT_TRUE(ik.solve(target, solution).ok());
+}
+
 // Property: whatever the target, an answer is exact and within limits.
 TEST(HumanArmIk, EveryAnswerIsWithinLimits) {
   const HumanArm arm = makeArm(ArmSide::kLeft);

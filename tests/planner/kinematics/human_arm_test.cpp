@@ -19,6 +19,25 @@ TEST(HumanArm, WintersSegmentLengthsForA175mHuman) {
   EXPECT_NEAR(p.hand_length_m, 0.189, 1e-12);
 }
 
+TEST(HumanArm, BuildsFromASkeletonRestPose) {
+  // A T-pose left arm in a Y-forward, Z-up torso frame: the arm points along -x.
+  const Eigen::Vector3d shoulder(-0.18, 0.01, 0.6), elbow(-0.50, 0.01, 0.6),
+      wrist(-0.76, 0.01, 0.6), tip(-0.95, 0.01, 0.6);
+  const HumanArmParameters p =
+      HumanArmParameters::fromRestPose(ArmSide::kLeft, shoulder, elbow, wrist, tip,
+                                       Eigen::Vector3d(0, 0, 2), Eigen::Vector3d(0, 1, 0.3));
+  EXPECT_NEAR(p.upper_arm_length_m, 0.32, 1e-12);
+  EXPECT_NEAR(p.forearm_length_m, 0.26, 1e-12);
+  EXPECT_NEAR(p.hand_length_m, 0.19, 1e-12);
+  EXPECT_TRUE(p.parent_from_shoulder.linear().isApprox(Eigen::Matrix3d::Identity(), 1e-12));
+  // Yaw 90 deg, elevation 90 deg puts the left arm straight out to the side: the rest pose.
+  const HumanArm arm(p);
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(7);
+  q[HumanArm::kYaw] = 90 * kDeg;
+  q[HumanArm::kElevation] = 90 * kDeg;
+  EXPECT_LT((arm.handPose(q).translation() - wrist).norm(), 1e-12);
+}
+
 TEST(HumanArm, ZeroPoseHangsAndSimplePosesLandWhereExpected) {
   HumanArmParameters p;
   p.parent_from_shoulder.translation() = Eigen::Vector3d(0.2, 0.0, 1.4);
