@@ -100,7 +100,8 @@ SixRIk::SixRIk(SixRGeometry geometry) : geometry_(std::move(geometry)) {
   sign3_ = g.axis[2].dot(w2) > 0 ? 1.0 : -1.0;
 }
 
-int SixRIk::solveRaw(const Eigen::Isometry3d& target, std::array<Vector6d, 8>& raw) const {
+int SixRIk::solveRaw(const Eigen::Isometry3d& target, double reference_q1,
+                     std::array<Vector6d, 8>& raw) const {
   const SixRGeometry& g = geometry_;
   const Eigen::Vector3d& w1 = g.axis[0];
   const Eigen::Vector3d& w2 = g.axis[1];
@@ -114,11 +115,21 @@ int SixRIk::solveRaw(const Eigen::Isometry3d& target, std::array<Vector6d, 8>& r
   const Eigen::Vector3d w2_par = w1.dot(w2) * w1, w2_perp = w2 - w2_par;
   const double a = p.dot(w2_par), b = p.dot(w2_perp), c = p.dot(w1.cross(w2_perp));
   const double rho = std::hypot(b, c);
-  if (rho < 1e-12) return 0;  // wrist centre on axis 1: a continuum of q1 (shoulder singularity)
-  const double k1 = (c0_ - a) / rho;
-  if (std::abs(k1) > 1 + 1e-12) return 0;
-  const double phi = std::atan2(c, b), delta = std::acos(std::clamp(k1, -1.0, 1.0));
-  const double q1s[2] = {phi + delta, phi - delta};
+  double q1s[2];
+  double delta = 0;
+  if (rho < 1e-12) {
+    // Wrist centre on axis 1 (shoulder singularity): every q1 works if the offset along
+    // axis 2 matches; keep the reference's.
+    if (std::abs(c0_ - a) > 1e-9) return 0;
+    q1s[0] = q1s[1] = reference_q1;
+  } else {
+    const double k1 = (c0_ - a) / rho;
+    if (std::abs(k1) > 1 + 1e-12) return 0;
+    const double phi = std::atan2(c, b);
+    delta = std::acos(std::clamp(k1, -1.0, 1.0));
+    q1s[0] = phi + delta;
+    q1s[1] = phi - delta;
+  }
 
   const double l1 = v1_.norm(), l2 = v2_.norm();
   const double ang_v1 = std::atan2(v1_.y(), v1_.x()), ang_v2 = std::atan2(v2_.y(), v2_.x());
@@ -168,7 +179,7 @@ int SixRIk::solveRaw(const Eigen::Isometry3d& target, std::array<Vector6d, 8>& r
 void SixRIk::solveAll(const Eigen::Isometry3d& target, const Vector6d& reference,
                       SixRSolutions& solutions) const {
   std::array<Vector6d, 8> raw;
-  const int n = solveRaw(target, raw);
+  const int n = solveRaw(target, reference[0], raw);
   solutions.count = 0;
   for (int i = 0; i < n; ++i) {
     Vector6d q;
@@ -193,7 +204,7 @@ void SixRIk::solveAll(const Eigen::Isometry3d& target, const Vector6d& reference
 Status SixRIk::solve(const Eigen::Isometry3d& target, const Vector6d& reference,
                      Vector6d& q) const {
   std::array<Vector6d, 8> raw;
-  if (solveRaw(target, raw) == 0)
+  if (solveRaw(target, reference[0], raw) == 0)
     return Status::failure(StatusCode::kUnreachable,
                            "6R IK: the pose is outside the arm's workspace");
   SixRSolutions solutions;

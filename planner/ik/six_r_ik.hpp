@@ -61,8 +61,10 @@ class SixRIk {
   const SixRGeometry& geometry() const { return geometry_; }
 
  private:
-  // Raw solutions before limits (angles in (-pi, pi]); returns the count.
-  int solveRaw(const Eigen::Isometry3d& base_from_tip, std::array<Vector6d, 8>& raw) const;
+  // Raw solutions before limits (angles in (-pi, pi]); returns the count. reference_q1 is
+  // used at the shoulder singularity, where any q1 works.
+  int solveRaw(const Eigen::Isometry3d& base_from_tip, double reference_q1,
+               std::array<Vector6d, 8>& raw) const;
 
   SixRGeometry geometry_;
   Eigen::Vector3d wrist_in_tip_;       // wrist centre in the tip frame

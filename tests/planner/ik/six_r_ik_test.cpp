@@ -93,6 +93,48 @@ TEST(SixRIk, GenericPosesHaveEightSolutionsWithoutLimits) {
     EXPECT_LT(poseDistance(chain.tipPose(solutions.q[k]), chain.tipPose(q0)), 1e-9);
 }
 
+// Wrist centre on joint 1's axis (possible when the shoulder offset d3 is zero): q1 is free,
+// the solver keeps the reference's and still reaches the pose.
+TEST(SixRIk, ShoulderSingularityKeepsTheReferenceQ1) {
+  PumaParameters p = PumaParameters::puma560();
+  p.rows[2].d = 0.0;
+  const KinematicTree tree = buildPumaTree(p);
+  const KinematicChain chain(tree, 0, tree.findLink("arm_flange"));
+  const SixRIk ik = makeSolver(tree);
+  // Joint 2 at -90 deg raises the upper arm; find the joint 3 angle that puts the wrist
+  // centre on the vertical axis (x = 0) by bisection.
+  Eigen::VectorXd q0(6);
+  q0 << 0.0, -M_PI / 2, 0.0, 0.3, 0.5, 0.2;
+  const auto wrist_x = [&](double q3) {
+    Eigen::VectorXd q = q0;
+    q[2] = q3;
+    return tree.linkPose(q, tree.findLink("arm_link4")).translation().x();
+  };
+  double lo = 0.0, hi = 0.0;
+  for (double q3 = tree.lowerLimits()[2]; q3 < tree.upperLimits()[2]; q3 += 0.01) {
+    if (wrist_x(q3) * wrist_x(q3 + 0.01) <= 0) {
+      lo = q3;
+      hi = q3 + 0.01;
+      break;
+    }
+  }
+  ASSERT_LT(lo, hi);
+  for (int i = 0; i < 100; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (wrist_x(lo) * wrist_x(mid) <= 0 ? hi : lo) = mid;
+  }
+  q0[2] = 0.5 * (lo + hi);
+  const Eigen::Vector3d wrist = tree.linkPose(q0, tree.findLink("arm_link4")).translation();
+  ASSERT_LT(std::hypot(wrist.x(), wrist.y()), 1e-9);
+  Vector6d reference = Vector6d::Zero();
+  reference[0] = 0.7;
+  SixRSolutions solutions;
+  ik.solveAll(chain.tipPose(q0), reference, solutions);
+  ASSERT_GE(solutions.count, 1);
+  EXPECT_NEAR(solutions.q[0][0], 0.7, 1e-12);
+  EXPECT_LT(poseDistance(chain.tipPose(solutions.q[0]), chain.tipPose(q0)), 1e-9);
+}
+
 TEST(SixRIk, ReportsUnreachableAndLimitViolations) {
   const KinematicTree tree = buildPumaTree(PumaParameters::puma560());
   const SixRIk ik = makeSolver(tree);
