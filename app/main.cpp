@@ -1,2 +1,13 @@
-// Temporary entry point while the CLI is built (replaced in this same change series).
-int main() { return 0; }
+// The `intent` command (docs/cli.md): argv -> app::runCli -> exit status.
+#include <string>
+#include <vector>
+
+#include "app/atomic_file.hpp"
+#include "app/cli.hpp"
+
+int main(int argc, char** argv) {
+  intent::app::removeTemporariesOnInterrupt();
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  intent::app::Console console = intent::app::Console::forProcess(intent::app::Verbosity::kNormal);
+  return static_cast<int>(intent::app::runCli(args, console));
+}

@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,38 +18,49 @@ namespace intent::app {
 // A static prop: a mesh placed in the world (table, chair, wall).
 struct PropSpec {
   std::string name;
-  std::filesystem::path asset;                                  // .glb/.gltf/.obj/... read by assimp
+  std::filesystem::path asset;  // .glb/.gltf/.obj/... read by assimp
   Eigen::Isometry3d world_from_prop = Eigen::Isometry3d::Identity();
-  SourceLocation where;                                         // the YAML entry, for later errors
+  SourceLocation where;                // the YAML entry, for later errors
+  std::optional<double> top_height_m;  // its top surface above its origin [m]
 };
 
 // An actor: a skinned humanoid (asset) or a URDF robot (urdf), exactly one of the two.
 struct ActorSpec {
   std::string name;
-  std::filesystem::path asset;                                  // skinned humanoid .glb; empty for robots
-  std::filesystem::path urdf;                                   // robot description; empty for humans
+  std::filesystem::path asset;  // skinned humanoid .glb; empty for robots
+  std::filesystem::path urdf;   // robot description; empty for humans
   Eigen::Isometry3d world_from_base = Eigen::Isometry3d::Identity();
-  bool swivel_seat = false;                                     // seated on a swivel chair that turns
-  std::vector<std::string> arms;                                // "left", "right" for humans
-  std::string rest = "arms_out";                                // named non-obstructive configuration
+  bool swivel_seat = false;       // seated on a swivel chair that turns
+  std::vector<std::string> arms;  // "left", "right" for humans
+  std::string rest = "arms_out";  // named non-obstructive configuration
   SourceLocation where;
+  std::vector<double> rest_joints_rad;            // explicit rest posture; empty = `rest`
+  std::string seat_prop;                          // the prop it sits on; empty if none
+  std::map<std::string, std::string> bone_names;  // humanoid (VRM) name -> asset bone
 };
 
 // A movable object with its grasp set and initial placement.
 struct ObjectSpec {
   std::string name;
   std::filesystem::path asset;
-  std::filesystem::path grasps;                                 // grasp-set YAML (docs/grasp-sets.md)
+  std::filesystem::path grasps;  // grasp-set YAML (docs/grasp-sets.md)
   Eigen::Isometry3d world_from_object = Eigen::Isometry3d::Identity();
-  std::string support;                                          // prop it rests on; empty if posed freely
+  std::string support;  // prop it rests on; empty if posed freely
   SourceLocation where;
+  // Placement on a support (`on: {surface, at, yaw}`), in the support prop's frame. When the prop
+  // states `top`, world_from_object is complete; otherwise its z is the prop origin's and the
+  // consumer lifts it onto the top surface from the prop's bounds (support_height_known false).
+  Eigen::Vector2d support_xy_m = Eigen::Vector2d::Zero();  // on the surface, prop frame [m]
+  double support_yaw_rad = 0.0;                            // about the surface normal
+  bool support_height_known = true;                        // false: z still to be resolved
 };
 
 // A named site: a point/frame on an actor's bone, on a prop, or fixed in the world.
 struct SiteSpec {
   std::string name;
-  std::string actor, bone, prop;                                // at most one of actor+bone or prop
-  Eigen::Isometry3d offset = Eigen::Isometry3d::Identity();    // parent-from-site (world-from-site if none)
+  std::string actor, bone, prop;  // at most one of actor+bone or prop
+  Eigen::Isometry3d offset =
+      Eigen::Isometry3d::Identity();  // parent-from-site (world-from-site if none)
   SourceLocation where;
 };
 
@@ -56,19 +68,43 @@ struct SiteSpec {
 struct CameraSpec {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
   Eigen::Vector3d look_at = Eigen::Vector3d::Zero();
-  double vertical_fov_rad = 0.6981317;                          // 40 degrees
+  double vertical_fov_rad = 0.6981317;  // 40 degrees
+};
+
+// A task verb (the sentence's first word or words).
+enum class TaskVerb { kPut, kMove, kGive, kPickUp, kPlace, kHold };
+
+// Where `move X to POSE` takes the object, in the world frame.
+struct GoalPose {
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();  // world position [m]
+  std::optional<Eigen::Matrix3d> rotation;               // absent: keep the object's orientation
+};
+
+// One task, from a sentence (`put glasses on head`) or its map form ({put: glasses, on: head}).
+// Names are checked against the scene when compiled: `object` is always an object;
+// `target` is a site or prop (put), an actor (give), a prop (place), a site (move), else empty.
+struct TaskSpec {
+  TaskVerb verb = TaskVerb::kHold;
+  std::string object;                      // the object acted on
+  std::string target;                      // see above; empty when none
+  std::optional<GoalPose> goal;            // move X to a literal pose
+  std::optional<Eigen::Vector2d> at_xy_m;  // place ... at [x, y], prop frame [m]
+  std::optional<double> yaw_rad;           // place ... yaw, about the normal
+  std::string text;                        // canonical sentence, for reports
+  SourceLocation where;
 };
 
 // The whole compiled script.
 struct Shot {
-  std::string name;                                             // output base name (frames: name.####.png)
-  std::filesystem::path script;                                 // absolute path of the task script
-  double fps = 24.0;                                            // frames per second
+  std::string name;              // output base name (frames: name.####.png)
+  std::filesystem::path script;  // absolute path of the task script
+  double fps = 24.0;             // frames per second
   std::optional<CameraSpec> camera;
   std::vector<PropSpec> props;
   std::vector<ActorSpec> actors;
   std::vector<ObjectSpec> objects;
   std::vector<SiteSpec> sites;
+  std::vector<TaskSpec> tasks;  // run in order
 };
 
 }  // namespace intent::app

@@ -1,0 +1,40 @@
+#pragma once
+// Validation of the files a task script names (models, URDF robots), before anything runs.
+// Assets are untrusted input: every check reads bounded data and reports, never crashes.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace intent::app {
+
+// What a file is expected to hold.
+enum class AssetKind {
+  kModel,  // a mesh/scene file read by the engine's importer (.glb, .gltf, .obj, ...)
+  kUrdf,   // a robot description (URDF XML)
+};
+
+// Checks that `file` exists, is a readable, non-empty regular file, and is structurally sound
+// for its kind: GLB header, version, declared length and chunk table (catches truncation);
+// glTF JSON well-formed with its external buffers present and long enough; OBJ has vertices;
+// URDF parses and the meshes it names exist; then models are imported by the engine's importer
+// (engine::loadModel), exactly as the renderer will load them. Returns what is wrong, or
+// nothing when it is fine.
+std::optional<std::string> validateAssetFile(const std::filesystem::path& file, AssetKind kind);
+
+// The height of a model's highest vertex above its origin, in its rest pose after the
+// importer's conversion to Z-up metres [m]; nothing if it cannot be loaded or has no vertices.
+std::optional<double> modelTopHeight(const std::filesystem::path& file);
+
+// The node names of a skinned model (its skeleton); empty when it has no skin or cannot be
+// loaded.
+std::vector<std::string> modelSkeletonNodeNames(const std::filesystem::path& file);
+
+// The model file extensions accepted (lower case, with the dot).
+const std::vector<std::string>& supportedModelExtensions();
+
+// The link names of a URDF that validateAssetFile accepted (empty if it cannot be parsed).
+std::vector<std::string> urdfLinkNames(const std::filesystem::path& file);
+
+}  // namespace intent::app

@@ -1,0 +1,336 @@
+#include "app/cli.hpp"
+
+#include <unistd.h>
+
+#include <charconv>
+#include <filesystem>
+#include <map>
+#include <system_error>
+
+#include "app/diagnostic.hpp"
+#include "app/did_you_mean.hpp"
+#include "app/render_shot.hpp"
+#include "app/task_script.hpp"
+
+namespace intent::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* const kVersion = INTENT_VERSION;
+
+const char* const kMainHelp =
+    "usage: intent COMMAND TASK.yaml [options]\n"
+    "\n"
+    "Plans and renders arm and hand motions from a YAML task script.\n"
+    "\n"
+    "commands:\n"
+    "  check   validate a task script completely (syntax, names, files, types, units)\n"
+    "  render  render the script's scene to PNG frames\n"
+    "\n"
+    "options for every command:\n"
+    "  -h, --help     show help (intent COMMAND --help for a command's options)\n"
+    "  -V, --version  print the version\n"
+    "  -q, --quiet    print errors only\n"
+    "  -v, --verbose  print what each stage does\n"
+    "\n"
+    "exit status: 0 success, 1 no solution, 2 invalid input (nothing written),\n"
+    "             3 cannot run here (e.g. no OpenGL), 4 internal error\n"
+    "See docs/cli.md and docs/task-scripts.md.\n";
+
+const char* const kCheckHelp =
+    "usage: intent check TASK.yaml [-q] [-v]\n"
+    "\n"
+    "Validates TASK.yaml completely - YAML syntax, keys, names, files, types, units and\n"
+    "ranges - and reports the first problem as FILE:LINE:COL: error: ... (exit 2).\n"
+    "On success prints a one-line summary (exit 0); --verbose lists every entry and task.\n";
+
+const char* const kRenderHelp =
+    "usage: intent render TASK.yaml -o DIR [--frames A-B] [--size WxH] [--fps N] [-q] [-v]\n"
+    "\n"
+    "Validates TASK.yaml as 'intent check' does, then renders its frames to\n"
+    "DIR/<name>.####.png (each file written atomically). On invalid input nothing is created.\n"
+    "\n"
+    "  -o, --output DIR  the folder for the frames (created if missing)\n"
+    "  --frames A-B      render frames A to B (1-based, inclusive; N = one frame); default 1-1\n"
+    "  --size WxH        image size in pixels; default 1280x720\n"
+    "  --fps N           override the script's frame rate (1-240)\n";
+
+// A usage error: "intent: error: ..." plus the command's help pointer, exit 2.
+[[noreturn]] void usageError(const std::string& message) {
+  throw InputError({}, message);
+}
+
+// The parsed command line of one command.
+struct Arguments {
+  std::vector<std::string> positional;
+  std::map<std::string, std::string> values;  // option -> value (long name)
+  bool help = false;
+};
+
+// Splits `args` into positionals and options. `valued` maps each option spelling (long and
+// short) to its long name; flags are handled by the caller before this is called.
+Arguments parseArguments(const std::string& command, const std::vector<std::string>& args,
+                         const std::map<std::string, std::string>& valued) {
+  Arguments parsed;
+  std::vector<std::string> spellings = {"--help", "--quiet", "--verbose", "--version"};
+  for (const auto& entry : valued) spellings.push_back(entry.first);
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& arg = args[i];
+    if (arg == "-h" || arg == "--help") {
+      parsed.help = true;
+      continue;
+    }
+    if (arg == "-q" || arg == "--quiet" || arg == "-v" || arg == "--verbose") continue;
+    if (arg.size() > 1 && arg[0] == '-') {
+      std::string name = arg, value;
+      bool inline_value = false;
+      if (const size_t eq = arg.find('='); eq != std::string::npos && arg.rfind("--", 0) == 0) {
+        name = arg.substr(0, eq);
+        value = arg.substr(eq + 1);
+        inline_value = true;
+      }
+      const auto it = valued.find(name);
+      if (it == valued.end())
+        usageError("unknown option '" + name + "' for 'intent " + command + "'" +
+                   didYouMean(name, spellings) + "; see 'intent " + command + " --help'");
+      if (!inline_value) {
+        if (i + 1 >= args.size()) usageError("option '" + name + "' needs a value");
+        value = args[++i];
+      }
+      if (parsed.values.count(it->second)) usageError("option '" + it->second + "' is given twice");
+      parsed.values[it->second] = value;
+      continue;
+    }
+    parsed.positional.push_back(arg);
+  }
+  return parsed;
+}
+
+bool parseInt(const std::string& text, int& value) {
+  if (text.empty()) return false;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  return ec == std::errc() && end == text.data() + text.size();
+}
+
+std::string plural(size_t n, const std::string& word) {
+  return std::to_string(n) + " " + word + (n == 1 ? "" : "s");
+}
+
+// The one task script a command takes.
+fs::path scriptArgument(const std::string& command, const Arguments& args) {
+  if (args.positional.empty())
+    usageError("'intent " + command + "' needs a task script; see 'intent " + command + " --help'");
+  if (args.positional.size() > 1)
+    usageError("'intent " + command + "' takes one task script, got '" + args.positional[1] +
+               "' as well");
+  return args.positional[0];
+}
+
+void describeShot(const Shot& shot, Console& console) {
+  for (const auto& prop : shot.props)
+    console.detail("  prop " + prop.name + ": " + prop.asset.string());
+  for (const auto& actor : shot.actors)
+    console.detail("  actor " + actor.name + ": " +
+                   (actor.urdf.empty() ? actor.asset.string() : actor.urdf.string()));
+  for (const auto& object : shot.objects)
+    console.detail("  object " + object.name + ": " + object.asset.string() +
+                   (object.support.empty() ? "" : " on " + object.support));
+  for (const auto& site : shot.sites)
+    console.detail("  site " + site.name + (site.actor.empty() ? "" : ": " + site.actor) +
+                   (site.bone.empty() ? "" : "." + site.bone) +
+                   (site.prop.empty() ? "" : ": " + site.prop));
+  for (size_t i = 0; i < shot.tasks.size(); ++i)
+    console.detail("  task " + std::to_string(i + 1) + ": " + shot.tasks[i].text);
+}
+
+Shot compileAndReport(const fs::path& script, Console& console) {
+  console.detail("intent: compiling " + script.string());
+  Shot shot = compileTaskScript(script);
+  describeShot(shot, console);
+  return shot;
+}
+
+ExitCode runCheck(const std::vector<std::string>& rest, Console& console) {
+  const Arguments args = parseArguments("check", rest, {});
+  if (args.help) {
+    console.result(kCheckHelp);
+    return ExitCode::kSuccess;
+  }
+  const fs::path script = scriptArgument("check", args);
+  const Shot shot = compileAndReport(script, console);
+  console.result(script.string() + ": ok: " + plural(shot.props.size(), "prop") + ", " +
+                 plural(shot.actors.size(), "actor") + ", " +
+                 plural(shot.objects.size(), "object") + ", " + plural(shot.sites.size(), "site") +
+                 ", " + plural(shot.tasks.size(), "task"));
+  return ExitCode::kSuccess;
+}
+
+// The output folder must be creatable: an existing folder, or a path under a writable one.
+void checkOutputFolder(const fs::path& output) {
+  std::error_code ec;
+  if (fs::exists(output, ec)) {
+    if (!fs::is_directory(output, ec))
+      usageError("output '" + output.string() + "' exists and is not a folder");
+    if (access(output.c_str(), W_OK) != 0)
+      usageError("output folder '" + output.string() + "' is not writable");
+    return;
+  }
+  fs::path ancestor = fs::absolute(output, ec).parent_path();
+  while (!ancestor.empty() && !fs::exists(ancestor, ec) && ancestor != ancestor.root_path())
+    ancestor = ancestor.parent_path();
+  if (!fs::is_directory(ancestor, ec))
+    usageError("output '" + output.string() + "' cannot be created: '" + ancestor.string() +
+               "' is not a folder");
+  if (access(ancestor.c_str(), W_OK) != 0)
+    usageError("output '" + output.string() + "' cannot be created: '" + ancestor.string() +
+               "' is not writable");
+}
+
+ExitCode runRender(const std::vector<std::string>& rest, Console& console) {
+  const Arguments args = parseArguments("render", rest,
+                                        {{"-o", "--output"},
+                                         {"--output", "--output"},
+                                         {"--frames", "--frames"},
+                                         {"--size", "--size"},
+                                         {"--fps", "--fps"}});
+  if (args.help) {
+    console.result(kRenderHelp);
+    return ExitCode::kSuccess;
+  }
+  const fs::path script = scriptArgument("render", args);
+
+  // Every option is checked before the script, and the script before anything is created.
+  RenderRequest request;
+  if (!args.values.count("--output")) usageError("'intent render' needs an output folder: -o DIR");
+  request.output_dir = args.values.at("--output");
+  if (request.output_dir.empty()) usageError("the output folder (-o) is empty");
+  if (args.values.count("--frames")) {
+    const auto range = parseFrameRange(args.values.at("--frames"));
+    if (!range)
+      usageError("--frames '" + args.values.at("--frames") +
+                 "' is not a frame range: A-B with 1 <= A <= B, or one frame N");
+    request.first_frame = range->first;
+    request.last_frame = range->last;
+  }
+  if (args.values.count("--size")) {
+    const auto size = parseImageSize(args.values.at("--size"));
+    if (!size)
+      usageError("--size '" + args.values.at("--size") +
+                 "' is not an image size: WxH, each 16 to 16384 pixels");
+    request.width = size->first;
+    request.height = size->second;
+  }
+  std::optional<double> fps;
+  if (args.values.count("--fps")) {
+    int value = 0;
+    if (!parseInt(args.values.at("--fps"), value) || value < 1 || value > 240)
+      usageError("--fps '" + args.values.at("--fps") + "' must be a whole number from 1 to 240");
+    fps = value;
+  }
+  checkOutputFolder(request.output_dir);
+
+  Shot shot = compileAndReport(script, console);
+  if (fps) shot.fps = *fps;
+
+  const int total = request.last_frame - request.first_frame + 1;
+  console.detail("intent: rendering " + plural(static_cast<size_t>(total), "frame") + " at " +
+                 std::to_string(request.width) + "x" + std::to_string(request.height) + " into " +
+                 request.output_dir.string());
+  Progress progress(console, "render", total);
+  progress.update(0);
+  renderShot(shot, request, [&](int done, int) { progress.update(done); });
+  progress.finish();
+  console.result("intent: wrote " + plural(static_cast<size_t>(total), "frame") + " to " +
+                 (request.output_dir / (shot.name + ".####.png")).string());
+  return ExitCode::kSuccess;
+}
+
+ExitCode dispatch(const std::vector<std::string>& args, Console& console) {
+  // Global flags may appear anywhere; the first non-option word is the command.
+  bool help = false, version = false;
+  std::string command;
+  size_t command_at = args.size();
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& arg = args[i];
+    if (arg == "-q" || arg == "--quiet") console.setVerbosity(Verbosity::kQuiet);
+    if (arg == "-v" || arg == "--verbose") console.setVerbosity(Verbosity::kVerbose);
+    if (command.empty()) {
+      if (arg == "-h" || arg == "--help")
+        help = true;
+      else if (arg == "-V" || arg == "--version")
+        version = true;
+      else if (!arg.empty() && arg[0] != '-') {
+        command = arg;
+        command_at = i;
+      } else if (arg != "-q" && arg != "--quiet" && arg != "-v" && arg != "--verbose")
+        usageError("unknown option '" + arg + "'" +
+                   didYouMean(arg, {"--help", "--version", "--quiet", "--verbose"}) +
+                   "; see 'intent --help'");
+    }
+  }
+  if (version && command.empty()) {
+    console.result(std::string("intent ") + kVersion);
+    return ExitCode::kSuccess;
+  }
+  if (help && command.empty()) {
+    console.result(kMainHelp);
+    return ExitCode::kSuccess;
+  }
+  if (command.empty()) {
+    console.error(std::string("intent: error: no command given\n") + kMainHelp);
+    return ExitCode::kInvalidInput;
+  }
+  const std::vector<std::string> rest(args.begin() + static_cast<long>(command_at) + 1, args.end());
+  if (command == "check") return runCheck(rest, console);
+  if (command == "render") return runRender(rest, console);
+  if (command == "help") {
+    const std::string topic = rest.empty() ? "" : rest[0];
+    console.result(topic == "check" ? kCheckHelp : topic == "render" ? kRenderHelp : kMainHelp);
+    return ExitCode::kSuccess;
+  }
+  if (command == "plan" || command == "export")
+    usageError("'intent " + command + "' is not in this version (it arrives with the " +
+               (command == "plan" ? "planner" : "exporter") + "); commands: check, render");
+  usageError("unknown command '" + command + "'" +
+             didYouMean(command, {"check", "render", "help"}) +
+             "; commands: check, render (see 'intent --help')");
+}
+
+}  // namespace
+
+std::optional<FrameRange> parseFrameRange(const std::string& text) {
+  constexpr int kMaxFrame = 1000000;
+  FrameRange range;
+  const size_t dash = text.find('-');
+  if (dash == std::string::npos) {
+    if (!parseInt(text, range.first)) return std::nullopt;
+    range.last = range.first;
+  } else if (!parseInt(text.substr(0, dash), range.first) ||
+             !parseInt(text.substr(dash + 1), range.last)) {
+    return std::nullopt;
+  }
+  if (range.first < 1 || range.last < range.first || range.last > kMaxFrame) return std::nullopt;
+  return range;
+}
+
+std::optional<std::pair<int, int>> parseImageSize(const std::string& text) {
+  const size_t x = text.find_first_of("xX");
+  if (x == std::string::npos) return std::nullopt;
+  int width = 0, height = 0;
+  if (!parseInt(text.substr(0, x), width) || !parseInt(text.substr(x + 1), height))
+    return std::nullopt;
+  if (width < 16 || height < 16 || width > 16384 || height > 16384) return std::nullopt;
+  return std::pair{width, height};
+}
+
+ExitCode runCli(const std::vector<std::string>& args, Console& console) {
+  try {
+    return dispatch(args, console);
+  } catch (...) {
+    return reportFailure(std::current_exception(), console);
+  }
+}
+
+}  // namespace intent::app
