@@ -75,6 +75,34 @@ TEST(SixRIk, RoundTripReturnsTheOriginalAndOnlyExactInLimitSolutions) {
   }
 }
 
+// Property: for arbitrary poses (most unreachable), whatever is returned is exact and
+// within limits.
+TEST(SixRIk, EveryReturnedSolutionIsExactAndWithinLimits) {
+  const KinematicTree tree = buildPumaTree(oddArm());
+  const KinematicChain chain(tree, 0, tree.findLink("arm_flange"));
+  const SixRIk ik = makeSolver(tree);
+  int answered = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    Random rng(seed);
+    for (int i = 0; i < 200; ++i) {
+      Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
+      target.translation() =
+          Eigen::Vector3d(rng.uniform(-1.2, 1.2), rng.uniform(-1.2, 1.2), rng.uniform(-0.6, 1.8));
+      target.linear() = Eigen::Quaterniond(rng.normal(), rng.normal(), rng.normal(), rng.normal())
+                            .normalized()
+                            .toRotationMatrix();
+      SixRSolutions solutions;
+      ik.solveAll(target, Vector6d::Zero(), solutions);
+      answered += solutions.count > 0;
+      for (int k = 0; k < solutions.count; ++k) {
+        ASSERT_TRUE(chain.withinLimits(solutions.q[k]));
+        ASSERT_LT(poseDistance(chain.tipPose(solutions.q[k]), target), 1e-9);
+      }
+    }
+  }
+  EXPECT_GT(answered, 100);  // the property is not vacuous
+}
+
 TEST(SixRIk, GenericPosesHaveEightSolutionsWithoutLimits) {
   PumaParameters p = PumaParameters::puma560();
   for (ModifiedDhRow& row : p.rows) {
