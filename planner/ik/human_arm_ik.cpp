@@ -80,47 +80,47 @@ Candidate evaluate(const SwivelCircle& circle, double phi, const Eigen::Vector3d
                    double lf, double elbow, const Eigen::Matrix3d* hand, const HumanArmLimits& l) {
   const Eigen::Vector3d e = circle.elbow(phi);
   const Eigen::Vector3d u = e / lu, f = (w - e) / lf;
-  Candidate best;
-  best.phi = phi;
+  Candidate c;
+  c.phi = phi;
   const double theta0 = std::acos(std::clamp(-u.z(), -1.0, 1.0));
   double eta0 = std::atan2(u.x(), u.y());
   if (std::sin(theta0) < 1e-9) eta0 = std::clamp(0.0, l.yaw_lower, l.yaw_upper);  // arm vertical
+  // The two Euler branches (theta, eta, omega) and (-theta, eta + pi, omega + pi) are the
+  // same shoulder rotation; keep the one nearer the limits.
+  Eigen::Matrix3d shoulder;
   for (int branch = 0; branch < 2; ++branch) {
-    Candidate c;
-    c.phi = phi;
     const double theta = branch == 0 ? theta0 : -theta0;
     const double eta = wrapInto(branch == 0 ? eta0 : eta0 + M_PI, l.yaw_lower, l.yaw_upper);
     const Eigen::Matrix3d r0 = rotZ(-eta) * rotX(theta);
     const Eigen::Vector3d fl = r0.transpose() * f;
     const double omega = wrapInto(std::atan2(-fl.x(), fl.y()), l.humeral_lower, l.humeral_upper);
-    c.q[HumanArm::kYaw] = eta;
-    c.q[HumanArm::kElevation] = theta;
-    c.q[HumanArm::kHumeralRotation] = omega;
-    c.q[HumanArm::kElbowFlexion] = elbow;
-    c.shoulder_excess = excess(eta, l.yaw_lower, l.yaw_upper) +
-                        excess(theta, l.elevation_lower, l.elevation_upper) +
-                        excess(omega, l.humeral_lower, l.humeral_upper);
-    if (hand) {
-      // Spherical wrist: W = Rz(pronation) Ry(flexion) Rx(deviation) (§4.2).
-      const Eigen::Matrix3d forearm = r0 * rotZ(omega) * rotX(elbow);
-      const Eigen::Matrix3d wr = forearm.transpose() * (*hand);
-      const double pronation = std::atan2(wr(1, 0), wr(0, 0));
-      const double flexion = std::asin(std::clamp(-wr(2, 0), -1.0, 1.0));
-      const double deviation = std::atan2(wr(2, 1), wr(2, 2));
-      c.q[HumanArm::kPronation] = pronation;
-      c.q[HumanArm::kWristFlexion] = flexion;
-      c.q[HumanArm::kWristDeviation] = deviation;
-      c.wrist_excess = excess(pronation, l.pronation_lower, l.pronation_upper) +
-                       excess(flexion, l.flexion_lower, l.flexion_upper) +
-                       excess(deviation, l.deviation_lower, l.deviation_upper);
-    } else {
-      c.wrist_excess = 0;
+    const double violation = excess(eta, l.yaw_lower, l.yaw_upper) +
+                             excess(theta, l.elevation_lower, l.elevation_upper) +
+                             excess(omega, l.humeral_lower, l.humeral_upper);
+    if (branch == 0 || violation < c.shoulder_excess) {
+      c.q[HumanArm::kYaw] = eta;
+      c.q[HumanArm::kElevation] = theta;
+      c.q[HumanArm::kHumeralRotation] = omega;
+      c.shoulder_excess = violation;
+      if (branch == 0) shoulder = r0 * rotZ(omega);
     }
-    if (c.shoulder_excess < best.shoulder_excess ||
-        (c.shoulder_excess == best.shoulder_excess && c.wrist_excess < best.wrist_excess))
-      best = c;
   }
-  return best;
+  c.q[HumanArm::kElbowFlexion] = elbow;
+  c.wrist_excess = 0;
+  if (hand) {
+    // Spherical wrist (§4.2): W = R_forearm^T R_hand = Rz(pronation) Ry(flexion) Rx(deviation).
+    const Eigen::Matrix3d wr = (shoulder * rotX(elbow)).transpose() * (*hand);
+    const double pronation = std::atan2(wr(1, 0), wr(0, 0));
+    const double flexion = std::asin(std::clamp(-wr(2, 0), -1.0, 1.0));
+    const double deviation = std::atan2(wr(2, 1), wr(2, 2));
+    c.q[HumanArm::kPronation] = pronation;
+    c.q[HumanArm::kWristFlexion] = flexion;
+    c.q[HumanArm::kWristDeviation] = deviation;
+    c.wrist_excess = excess(pronation, l.pronation_lower, l.pronation_upper) +
+                     excess(flexion, l.flexion_lower, l.flexion_upper) +
+                     excess(deviation, l.deviation_lower, l.deviation_upper);
+  }
+  return c;
 }
 
 }  // namespace
