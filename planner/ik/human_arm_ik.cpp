@@ -141,12 +141,15 @@ Status HumanArmIk::solve(const Eigen::Isometry3d& parent_from_hand,
   if (!status.ok() && solution.swivel_candidates == 0) return status;
 
   // §4.3 final adjustment: exact pose, within limits, with least joint motion.
-  if (!refine(parent_from_hand, solution.q, solution.refinement_iterations))
+  if (!refine(parent_from_hand, solution.q, solution.refinement_iterations)) {
+    const std::string why = status.ok() ? std::string("human arm IK") : status.message;
     return Status::failure(StatusCode::kJointLimits,
-                           "human arm IK: no posture within the joint limits reaches the hand "
-                           "pose (the closest one is " +
+                           why +
+                               "; the closest posture within the limits still misses the hand "
+                               "pose after " +
                                std::to_string(solution.refinement_iterations) +
-                               " adjustment steps away and still off)");
+                               " final-adjustment steps");
+  }
   return Status::success();
 }
 
