@@ -9,7 +9,8 @@ in vec4 v_light_clip;
 
 uniform vec4 u_base_color;          // linear RGBA (material x instance tint)
 uniform float u_roughness;
-uniform sampler2D u_base_texture;   // sRGB texture (a white texel when the material has none)
+uniform sampler2D u_base_texture;   // sRGB base-colour texture
+uniform bool u_textured;            // false: the material has no texture (skip the costly fetch)
 uniform sampler2DShadow u_shadow_map;
 uniform vec3 u_light_to;            // unit vector towards the key light
 uniform float u_light_intensity;
@@ -36,7 +37,7 @@ float keyLightVisibility(vec3 normal) {
 }
 
 void main() {
-  vec4 base = u_base_color * texture(u_base_texture, v_uv);
+  vec4 base = u_textured ? u_base_color * texture(u_base_texture, v_uv) : u_base_color;
   if (base.a < 0.05) discard;
   vec3 normal = normalize(v_world_normal);
   vec3 to_eye = normalize(u_camera_position - v_world_position);

@@ -266,9 +266,10 @@ void Renderer::Impl::drawMeshes(const Scene& scene, bool depth_only, const Eigen
           material = model.cpu.materials[static_cast<size_t>(mesh.material)];
         program.set("u_base_color", Eigen::Vector4f(material.base_color.cwiseProduct(instance.tint)));
         program.set("u_roughness", material.roughness);
-        const GLuint texture = material.texture >= 0 ? model.textures[static_cast<size_t>(material.texture)].get()
-                                                     : white_texture.get();
-        glBindTextureUnit(kBaseTextureUnit, texture);
+        const bool textured = material.texture >= 0 && material.texture < static_cast<int>(model.textures.size());
+        program.set("u_textured", textured ? 1 : 0);
+        glBindTextureUnit(kBaseTextureUnit,
+                          textured ? model.textures[static_cast<size_t>(material.texture)].get() : white_texture.get());
       }
       glBindVertexArray(mesh.vao.get());
       glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);

@@ -7,6 +7,8 @@
 
 #include <stb/stb_image_write.h>
 
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -31,6 +33,15 @@ double median(std::vector<double> v) {
   return v.empty() ? 0 : v[v.size() / 2];
 }
 
+// CPU seconds used by this process (all threads: llvmpipe's and the encoder's). Unlike wall time
+// it does not grow when other processes compete for the cores.
+double cpuSeconds() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
+
 double seconds(Clock::time_point a) { return std::chrono::duration<double>(Clock::now() - a).count(); }
 
 // A ~50k-triangle reference scene: a table-like slab, 11 spheres, cylinders, and a skinned
@@ -51,7 +62,7 @@ ReferenceScene buildScene(Renderer& renderer) {
   meshes.push_back(slab);
   colors.emplace_back(0.45f, 0.3f, 0.18f);
   for (int i = 0; i < 11; ++i) {
-    Mesh s = makeSphere(0.07f + 0.01f * static_cast<float>(i % 3), getenv("SEG") ? atoi(getenv("SEG")) : 64);  // 4096 triangles each
+    Mesh s = makeSphere(0.07f + 0.01f * static_cast<float>(i % 3), 64);  // 4096 triangles each
     const float a = 2 * std::numbers::pi_v<float> * static_cast<float>(i) / 11;
     for (auto& p : s.positions) p += Eigen::Vector3f(0.4f * std::cos(a), 0.25f * std::sin(a), 0.85f);
     meshes.push_back(s);
@@ -91,8 +102,6 @@ int main(int argc, char** argv) {
   settings.width = width;
   settings.height = height;
   settings.msaa_samples = msaa;
-  if (getenv("SM")) settings.shadow_map_size = atoi(getenv("SM"));
-  if (getenv("NOGROUND")) settings.ground = false;
   Renderer renderer(settings);
   ReferenceScene ref = buildScene(renderer);
   Camera camera;
@@ -104,6 +113,7 @@ int main(int argc, char** argv) {
   std::vector<double> draw, readback;
   Image last;
   const auto start = Clock::now();
+  const double cpu_start = cpuSeconds();
   {
     FrameWriter writer;
     for (int f = 0; f < frames; ++f) {
@@ -120,12 +130,13 @@ int main(int argc, char** argv) {
     }
     writer.finish();
     const double total = seconds(start);
+    const double cpu = cpuSeconds() - cpu_start;
     std::printf(
         "{\"bench\":\"render\",\"case\":\"frame\",\"renderer\":\"%s\",\"width\":%d,\"height\":%d,"
         "\"triangles\":%zu,\"frames\":%d,\"fps\":%.2f,\"draw_ms_median\":%.2f,\"readback_ms_median\":%.2f,"
-        "\"encode_ms_mean\":%.2f}\n",
+        "\"encode_ms_mean\":%.2f,\"cpu_ms_per_frame\":%.2f}\n",
         renderer.description().c_str(), width, height, ref.triangles, frames, frames / total, 1e3 * median(draw),
-        1e3 * median(readback), 1e3 * writer.busySeconds() / frames);
+        1e3 * median(readback), 1e3 * writer.busySeconds() / frames, 1e3 * cpu / frames);
   }
 
   // Encoders on the same pixels, one thread each, several repetitions.
