@@ -62,7 +62,7 @@ void Progress::finish() {
   if (finished_) return;
   finished_ = true;
   if (!console_.showsProgress()) return;
-  draw(done_);
+  if (drawn_ != done_) draw(done_);
   console_.progressStream() << '\n' << std::flush;
   console_.setProgressLineWidth(0);
 }
@@ -73,6 +73,7 @@ void Progress::draw(int done) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   const std::string line = format(label_, done, total_, elapsed);
   console_.progressStream() << '\r' << line << std::flush;
+  drawn_ = done;
   console_.setProgressLineWidth(line.size());
 }
 

@@ -74,6 +74,7 @@ class Progress {
   std::string label_;
   int total_;
   int done_ = 0;
+  int drawn_ = -1;  // the count last drawn; -1 = none yet
   bool finished_ = false;
   std::chrono::steady_clock::time_point start_;
   std::chrono::steady_clock::time_point last_draw_;
