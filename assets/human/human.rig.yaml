@@ -11,25 +11,25 @@ bones:
     head: [-0.01, 0, 0.58]
     tail: [-0.02, 0, 0.68]
     dofs: []
-    collision: {capsule: {a: [-0.050977, -0.012465, -0.008472], b: [-0.050978, 0.012465, -0.008474], radius: 0.183798}}  # bone frame, rest
+    collision: {capsule: {a: [-0.051487, -0.009265, 0.0014], b: [-0.051484, 0.009256, 0.001406], radius: 0.178224}}  # bone frame, rest
   - name: spine
     parent: hips
     head: [-0.02, 0, 0.68]
     tail: [-0.025, 0, 0.82]
     dofs: []
-    collision: {capsule: {a: [-0.01156, -0.038634, 0.071694], b: [-0.01156, 0.038634, 0.071694], radius: 0.129607}}  # bone frame, rest
+    collision: {capsule: {a: [-0.013351, -0.031865, 0.073086], b: [-0.013324, 0.031851, 0.073097], radius: 0.134917}}  # bone frame, rest
   - name: chest
     parent: spine
     head: [-0.025, 0, 0.82]
     tail: [-0.025, 0, 0.94]
     dofs: []
-    collision: {capsule: {a: [-0.012274, 0.030515, 0.052879], b: [-0.012274, -0.030515, 0.052879], radius: 0.130793}}  # bone frame, rest
+    collision: {capsule: {a: [-0.012547, 0.029356, 0.051721], b: [-0.012628, -0.029379, 0.051751], radius: 0.131555}}  # bone frame, rest
   - name: upperChest
     parent: chest
     head: [-0.025, 0, 0.94]
     tail: [-0.02, 0, 1.1]
     dofs: []
-    collision: {capsule: {a: [-0.042537, 0.000114, 0.087931], b: [0.077823, -0.000056, 0.06609], radius: 0.146776}}  # bone frame, rest
+    collision: {capsule: {a: [-0.068257, 0.000322, 0.085778], b: [0.080865, -0.000109, 0.065793], radius: 0.139583}}  # bone frame, rest
   - name: neck
     parent: upperChest
     head: [-0.02, 0, 1.1]
@@ -37,7 +37,7 @@ bones:
     dofs:
       - {name: flexion, axis: [0, 1, 0], min_deg: -40, max_deg: 40}
       - {name: rotation, axis: [0, 0, 1], min_deg: -70, max_deg: 70}
-    collision: {capsule: {a: [0.000701, 0.00007, 0.047763], b: [0.049129, 0.00061, 0.054028], radius: 0.074956}}  # bone frame, rest
+    collision: {capsule: {a: [0.007234, 0, 0.048013], b: [0.040001, 0, 0.049975], radius: 0.076389}}  # bone frame, rest
   - name: head
     parent: neck
     head: [-0.005, 0, 1.19]
@@ -45,13 +45,13 @@ bones:
     dofs:
       - {name: flexion, axis: [0, 1, 0], min_deg: -30, max_deg: 30}
       - {name: tilt, axis: [1, 0, 0], min_deg: -30, max_deg: 30}
-    collision: {capsule: {a: [0.004765, -0.000083, 0.09633], b: [0.03061, -0.000106, 0.097144], radius: 0.116676}}  # bone frame, rest
+    collision: {capsule: {a: [0.003011, -0.000001, 0.095019], b: [0.045698, 0.000032, 0.092654], radius: 0.114541}}  # bone frame, rest
   - name: leftShoulder
     parent: upperChest
     head: [-0.01, 0.025, 1.04]
     tail: [-0.025, 0.185, 1.06]
     dofs: []
-    collision: {capsule: {a: [-0.035223, 0.105281, -0.027345], b: [-0.009983, 0.098992, -0.005338], radius: 0.114961}}  # bone frame, rest
+    collision: {capsule: {a: [-0.012167, 0.094461, -0.003424], b: [-0.031557, 0.107346, -0.03833], radius: 0.117397}}  # bone frame, rest
   - name: leftUpperArm
     parent: leftShoulder
     head: [-0.025, 0.185, 1.06]
@@ -60,7 +60,7 @@ bones:
       - {name: flexion, axis: [0, 0, -1], min_deg: -45, max_deg: 130}
       - {name: abduction, axis: [1, 0, 0], min_deg: -95, max_deg: 90}
       - {name: rotation, axis: [0, 1, 0], min_deg: -70, max_deg: 90}
-    collision: {capsule: {a: [-0.004704, 0.002574, -0.007355], b: [0.002196, 0.280286, 0.003193], radius: 0.063215}}  # bone frame, rest
+    collision: {capsule: {a: [-0.004938, 0.001888, -0.005974], b: [0.001873, 0.271369, 0.002578], radius: 0.069822}}  # bone frame, rest
   - name: leftLowerArm
     parent: leftUpperArm
     head: [-0.025, 0.5105, 1.06]
@@ -68,7 +68,7 @@ bones:
     dofs:
       - {name: flexion, axis: [0, 0, -1], min_deg: 0, max_deg: 150}
       - {name: supination, axis: [0, -1, 0], min_deg: -10, max_deg: 160}
-    collision: {capsule: {a: [-0.000506, 0.216264, 0.000184], b: [0.000995, 0.005601, 0.001417], radius: 0.044524}}  # bone frame, rest
+    collision: {capsule: {a: [-0.000509, 0.216015, 0.000222], b: [0.0013, 0.003099, 0.001038], radius: 0.044735}}  # bone frame, rest
   - name: leftHand
     parent: leftLowerArm
     head: [-0.025, 0.766, 1.06]
@@ -76,28 +76,28 @@ bones:
     dofs:
       - {name: flexion, axis: [-1, 0, 0], min_deg: -70, max_deg: 80}
       - {name: radialDeviation, axis: [0, 0, -1], min_deg: -30, max_deg: 20}
-    collision: {capsule: {a: [0.002655, 0.064347, -0.002039], b: [-0.004711, 0.021544, -0.002635], radius: 0.045587}}  # bone frame, rest
+    collision: {capsule: {a: [0.0024, 0.06446, -0.00206], b: [-0.004625, 0.021092, -0.002586], radius: 0.045438}}  # bone frame, rest
   - name: leftThumbMetacarpal
     parent: leftHand
     head: [-0.001, 0.798, 1.046]
     tail: [0.02915, 0.835687, 1.032935]
     dofs:
       - {name: opposition, axis: [0, 1, 0], min_deg: -15, max_deg: 75, posture_key: thumbMetacarpal}
-    collision: {capsule: {a: [0.010583, 0.002126, -0.002584], b: [0.017642, 0.021142, -0.00661], radius: 0.025394}}  # bone frame, rest
+    collision: {capsule: {a: [0.011294, 0.003985, -0.00341], b: [0.018475, 0.023048, -0.007357], radius: 0.023764}}  # bone frame, rest
   - name: leftThumbProximal
     parent: leftThumbMetacarpal
     head: [0.02915, 0.835687, 1.032935]
     tail: [0.050857, 0.862822, 1.023528]
     dofs:
       - {name: flexion, axis: [0, 0, 1], min_deg: -10, max_deg: 60, posture_key: thumbProximal}
-    collision: {capsule: {a: [0.001301, 0.000772, -0.001898], b: [0.017006, 0.021609, -0.00679], radius: 0.014066}}  # bone frame, rest
+    collision: {capsule: {a: [0.000991, 0.000205, -0.000693], b: [0.017346, 0.022283, -0.007375], radius: 0.013375}}  # bone frame, rest
   - name: leftThumbDistal
     parent: leftThumbProximal
     head: [0.050857, 0.862822, 1.023528]
     tail: [0.068947, 0.885434, 1.01569]
     dofs:
       - {name: flexion, axis: [0, 0, 1], min_deg: -15, max_deg: 80, posture_key: thumbDistal}
-    collision: {capsule: {a: [0.000104, 0.000337, -0.000439], b: [0.016265, 0.020353, -0.007147], radius: 0.011781}}  # bone frame, rest
+    collision: {capsule: {a: [0.000237, 0.000277, -0.000507], b: [0.016188, 0.020296, -0.007111], radius: 0.011878}}  # bone frame, rest
   - name: leftIndexProximal
     parent: leftHand
     head: [0.002, 0.86, 1.058]
@@ -105,21 +105,21 @@ bones:
     dofs:
       - {name: spread, axis: [0, 0, -1], min_deg: -20, max_deg: 20, posture_key: indexSpread}
       - {name: flexion, axis: [-0.994522, 0.104528, 0], min_deg: -20, max_deg: 90, posture_key: indexProximal}
-    collision: {capsule: {a: [0.002879, 0.002182, -0.001533], b: [0.003241, 0.035533, 0.000197], radius: 0.01352}}  # bone frame, rest
+    collision: {capsule: {a: [0.003132, 0.002301, -0.001482], b: [0.003184, 0.03518, 0.000139], radius: 0.01375}}  # bone frame, rest
   - name: leftIndexIntermediate
     parent: leftIndexProximal
     head: [0.006704, 0.904753, 1.058]
     tail: [0.009422, 0.930611, 1.058]
     dofs:
       - {name: flexion, axis: [-0.994522, 0.104528, 0], min_deg: 0, max_deg: 110, posture_key: indexIntermediate}
-    collision: {capsule: {a: [-0.000703, 0.001771, -0.000775], b: [0.003218, 0.018482, 0.000861], radius: 0.010661}}  # bone frame, rest
+    collision: {capsule: {a: [-0.00034, 0.00134, -0.000978], b: [0.003149, 0.020181, 0.001247], radius: 0.010531}}  # bone frame, rest
   - name: leftIndexDistal
     parent: leftIndexIntermediate
     head: [0.009422, 0.930611, 1.058]
     tail: [0.011617, 0.951496, 1.058]
     dofs:
       - {name: flexion, axis: [-0.994522, 0.104528, 0], min_deg: -5, max_deg: 80, posture_key: indexDistal}
-    collision: {capsule: {a: [-0.000423, 0.002601, 0.000743], b: [0.001994, 0.018461, -0.000027], radius: 0.009442}}  # bone frame, rest
+    collision: {capsule: {a: [-0.000284, 0.002378, 0.000512], b: [0.002013, 0.018754, -0.000003], radius: 0.009149}}  # bone frame, rest
   - name: leftMiddleProximal
     parent: leftHand
     head: [-0.017, 0.86, 1.06]
@@ -127,21 +127,21 @@ bones:
     dofs:
       - {name: spread, axis: [0, 0, -1], min_deg: -20, max_deg: 20, posture_key: middleSpread}
       - {name: flexion, axis: [-0.999848, 0.017452, 0], min_deg: -20, max_deg: 90, posture_key: middleProximal}
-    collision: {capsule: {a: [-0.00032, -0.000118, -0.000683], b: [0.000394, 0.033286, 0.000809], radius: 0.014827}}  # bone frame, rest
+    collision: {capsule: {a: [-0.00064, 0.000065, 0.000073], b: [0.000558, 0.036923, 0.000969], radius: 0.014038}}  # bone frame, rest
   - name: leftMiddleIntermediate
     parent: leftMiddleProximal
     head: [-0.01618, 0.906993, 1.06]
     tail: [-0.015691, 0.934989, 1.06]
     dofs:
       - {name: flexion, axis: [-0.999848, 0.017452, 0], min_deg: 0, max_deg: 110, posture_key: middleIntermediate}
-    collision: {capsule: {a: [-0.000555, 0.002373, 0.000918], b: [0.000749, 0.020228, -0.000949], radius: 0.01068}}  # bone frame, rest
+    collision: {capsule: {a: [-0.000212, 0.02663, -0.000667], b: [0.000297, 0.001292, 0.000082], radius: 0.009821}}  # bone frame, rest
   - name: leftMiddleDistal
     parent: leftMiddleIntermediate
     head: [-0.015691, 0.934989, 1.06]
     tail: [-0.015325, 0.955985, 1.06]
     dofs:
       - {name: flexion, axis: [-0.999848, 0.017452, 0], min_deg: -5, max_deg: 80, posture_key: middleDistal}
-    collision: {capsule: {a: [0.000057, 0.0015, -0.001024], b: [0.000226, 0.018342, -0.000163], radius: 0.009718}}  # bone frame, rest
+    collision: {capsule: {a: [0.000201, 0.017892, -0.000185], b: [0.00077, 0.001776, -0.001232], radius: 0.010164}}  # bone frame, rest
   - name: leftRingProximal
     parent: leftHand
     head: [-0.036, 0.855, 1.058]
@@ -149,21 +149,21 @@ bones:
     dofs:
       - {name: spread, axis: [0, 0, -1], min_deg: -20, max_deg: 20, posture_key: ringSpread}
       - {name: flexion, axis: [-0.996195, -0.087156, 0], min_deg: -20, max_deg: 90, posture_key: ringProximal}
-    collision: {capsule: {a: [-0.00286, 0.029645, 0.00027], b: [0.000547, -0.000629, -0.001213], radius: 0.01618}}  # bone frame, rest
+    collision: {capsule: {a: [-0.002911, 0.030754, 0.000167], b: [-0.000269, 0.004023, -0.000285], radius: 0.015224}}  # bone frame, rest
   - name: leftRingIntermediate
     parent: leftRingProximal
     head: [-0.039748, 0.897836, 1.058]
     tail: [-0.042101, 0.924734, 1.058]
     dofs:
       - {name: flexion, axis: [-0.996195, -0.087156, 0], min_deg: 0, max_deg: 110, posture_key: ringIntermediate}
-    collision: {capsule: {a: [-0.003511, 0.024526, 0.000621], b: [0.000627, 0.001386, 0.000228], radius: 0.009758}}  # bone frame, rest
+    collision: {capsule: {a: [-0.002999, 0.023844, 0.000617], b: [0.000436, 0.000779, 0.000211], radius: 0.009479}}  # bone frame, rest
   - name: leftRingDistal
     parent: leftRingIntermediate
     head: [-0.042101, 0.924734, 1.058]
     tail: [-0.043844, 0.944658, 1.058]
     dofs:
       - {name: flexion, axis: [-0.996195, -0.087156, 0], min_deg: -5, max_deg: 80, posture_key: ringDistal}
-    collision: {capsule: {a: [-0.001501, 0.017792, -0.00036], b: [0.000474, 0.004675, 0.000576], radius: 0.008871}}  # bone frame, rest
+    collision: {capsule: {a: [-0.001399, 0.017509, -0.000341], b: [0.00039, 0.000382, 0.000855], radius: 0.009163}}  # bone frame, rest
   - name: leftLittleProximal
     parent: leftHand
     head: [-0.054, 0.847, 1.055]
@@ -171,51 +171,51 @@ bones:
     dofs:
       - {name: spread, axis: [0, 0, -1], min_deg: -20, max_deg: 20, posture_key: littleSpread}
       - {name: flexion, axis: [-0.978148, -0.207912, 0], min_deg: -20, max_deg: 90, posture_key: littleProximal}
-    collision: {capsule: {a: [-0.004413, 0.017391, 0.00015], b: [-0.004214, 0.005952, 0.001158], radius: 0.018025}}  # bone frame, rest
+    collision: {capsule: {a: [-0.004596, 0.017587, 0.000014], b: [-0.005028, 0.007838, -0.001103], radius: 0.017757}}  # bone frame, rest
   - name: leftLittleIntermediate
     parent: leftLittleProximal
     head: [-0.061069, 0.880257, 1.055]
     tail: [-0.065435, 0.900798, 1.055]
     dofs:
       - {name: flexion, axis: [-0.978148, -0.207912, 0], min_deg: 0, max_deg: 110, posture_key: littleIntermediate}
-    collision: {capsule: {a: [-0.003976, 0.016448, 0], b: [-0.00009, 0.001777, 0], radius: 0.008369}}  # bone frame, rest
+    collision: {capsule: {a: [-0.00346, 0.01653, 0], b: [-0.000435, 0.000807, 0], radius: 0.008306}}  # bone frame, rest
   - name: leftLittleDistal
     parent: leftLittleIntermediate
     head: [-0.065435, 0.900798, 1.055]
     tail: [-0.069385, 0.919383, 1.055]
     dofs:
       - {name: flexion, axis: [-0.978148, -0.207912, 0], min_deg: -5, max_deg: 80, posture_key: littleDistal}
-    collision: {capsule: {a: [-0.000653, 0.002092, 0], b: [-0.003158, 0.01712, 0], radius: 0.007622}}  # bone frame, rest
+    collision: {capsule: {a: [-0.00097, 0.002243, 0], b: [-0.003026, 0.01685, 0], radius: 0.007912}}  # bone frame, rest
   - name: leftUpperLeg
     parent: hips
     head: [0.02, 0.09, 0.555]
     tail: [0.455, 0.1, 0.51]
     dofs: []
-    collision: {capsule: {a: [0.05257, 0.011215, -0.011381], b: [0.381383, 0.003081, -0.025456], radius: 0.110622}}  # bone frame, rest
+    collision: {capsule: {a: [0.036695, 0.022509, -0.018228], b: [0.355634, -0.001168, -0.021821], radius: 0.121371}}  # bone frame, rest
   - name: leftLowerLeg
     parent: leftUpperLeg
     head: [0.455, 0.1, 0.51]
     tail: [0.455, 0.1, 0.095]
     dofs: []
-    collision: {capsule: {a: [-0.026768, -0.000582, -0.448769], b: [0.010127, 0.00043, -0.032515], radius: 0.065273}}  # bone frame, rest
+    collision: {capsule: {a: [-0.017391, -0.002286, -0.403539], b: [0.010422, 0.001126, -0.021107], radius: 0.066597}}  # bone frame, rest
   - name: leftFoot
     parent: leftLowerLeg
     head: [0.455, 0.1, 0.095]
     tail: [0.585, 0.1, 0.025]
     dofs: []
-    collision: {capsule: {a: [0.012241, 0.000846, -0.056808], b: [0.086383, 0.002712, -0.04253], radius: 0.072948}}  # bone frame, rest
+    collision: {capsule: {a: [-0.003509, 0.00237, -0.053364], b: [0.091634, 0.002603, -0.041087], radius: 0.069742}}  # bone frame, rest
   - name: leftToes
     parent: leftFoot
     head: [0.585, 0.1, 0.025]
     tail: [0.645, 0.1, 0.025]
     dofs: []
-    collision: {capsule: {a: [0.043651, 0.016383, 0.005], b: [0.046186, -0.026278, 0.005], radius: 0.045873}}  # bone frame, rest
+    collision: {capsule: {a: [0.043608, -0.026741, 0.00297], b: [0.042008, 0.015023, 0.003353], radius: 0.055793}}  # bone frame, rest
   - name: rightShoulder
     parent: upperChest
     head: [-0.01, -0.025, 1.04]
     tail: [-0.025, -0.185, 1.06]
     dofs: []
-    collision: {capsule: {a: [-0.035223, -0.105281, -0.027345], b: [-0.009983, -0.098992, -0.005338], radius: 0.114961}}  # bone frame, rest
+    collision: {capsule: {a: [-0.012167, -0.094461, -0.003424], b: [-0.031557, -0.107346, -0.03833], radius: 0.117397}}  # bone frame, rest
   - name: rightUpperArm
     parent: rightShoulder
     head: [-0.025, -0.185, 1.06]
@@ -224,7 +224,7 @@ bones:
       - {name: flexion, axis: [0, 0, 1], min_deg: -45, max_deg: 130}
       - {name: abduction, axis: [-1, 0, 0], min_deg: -95, max_deg: 90}
       - {name: rotation, axis: [0, 1, 0], min_deg: -70, max_deg: 90}
-    collision: {capsule: {a: [-0.004704, -0.002574, -0.007355], b: [0.002196, -0.280286, 0.003193], radius: 0.063215}}  # bone frame, rest
+    collision: {capsule: {a: [-0.004938, -0.001888, -0.005974], b: [0.001873, -0.271369, 0.002578], radius: 0.069822}}  # bone frame, rest
   - name: rightLowerArm
     parent: rightUpperArm
     head: [-0.025, -0.5105, 1.06]
@@ -232,7 +232,7 @@ bones:
     dofs:
       - {name: flexion, axis: [0, 0, 1], min_deg: 0, max_deg: 150}
       - {name: supination, axis: [0, -1, 0], min_deg: -10, max_deg: 160}
-    collision: {capsule: {a: [-0.000506, -0.216264, 0.000184], b: [0.000995, -0.005601, 0.001417], radius: 0.044524}}  # bone frame, rest
+    collision: {capsule: {a: [-0.000509, -0.216015, 0.000222], b: [0.0013, -0.003099, 0.001038], radius: 0.044735}}  # bone frame, rest
   - name: rightHand
     parent: rightLowerArm
     head: [-0.025, -0.766, 1.06]
@@ -240,28 +240,28 @@ bones:
     dofs:
       - {name: flexion, axis: [1, 0, 0], min_deg: -70, max_deg: 80}
       - {name: radialDeviation, axis: [0, 0, 1], min_deg: -30, max_deg: 20}
-    collision: {capsule: {a: [0.002655, -0.064347, -0.002039], b: [-0.004711, -0.021544, -0.002635], radius: 0.045587}}  # bone frame, rest
+    collision: {capsule: {a: [0.002328, -0.064655, -0.002037], b: [-0.004601, -0.02093, -0.00259], radius: 0.045389}}  # bone frame, rest
   - name: rightThumbMetacarpal
     parent: rightHand
     head: [-0.001, -0.798, 1.046]
     tail: [0.02915, -0.835687, 1.032935]
     dofs:
       - {name: opposition, axis: [0, 1, 0], min_deg: -15, max_deg: 75, posture_key: thumbMetacarpal}
-    collision: {capsule: {a: [0.010583, -0.002126, -0.002584], b: [0.017642, -0.021142, -0.00661], radius: 0.025394}}  # bone frame, rest
+    collision: {capsule: {a: [0.011294, -0.003985, -0.00341], b: [0.018475, -0.023048, -0.007357], radius: 0.023764}}  # bone frame, rest
   - name: rightThumbProximal
     parent: rightThumbMetacarpal
     head: [0.02915, -0.835687, 1.032935]
     tail: [0.050857, -0.862822, 1.023528]
     dofs:
       - {name: flexion, axis: [0, 0, -1], min_deg: -10, max_deg: 60, posture_key: thumbProximal}
-    collision: {capsule: {a: [0.001301, -0.000772, -0.001898], b: [0.017006, -0.021609, -0.00679], radius: 0.014066}}  # bone frame, rest
+    collision: {capsule: {a: [0.000991, -0.000205, -0.000693], b: [0.017346, -0.022283, -0.007375], radius: 0.013375}}  # bone frame, rest
   - name: rightThumbDistal
     parent: rightThumbProximal
     head: [0.050857, -0.862822, 1.023528]
     tail: [0.068947, -0.885434, 1.01569]
     dofs:
       - {name: flexion, axis: [0, 0, -1], min_deg: -15, max_deg: 80, posture_key: thumbDistal}
-    collision: {capsule: {a: [0.000104, -0.000337, -0.000439], b: [0.016265, -0.020353, -0.007147], radius: 0.011781}}  # bone frame, rest
+    collision: {capsule: {a: [0.000237, -0.000277, -0.000507], b: [0.016188, -0.020296, -0.007111], radius: 0.011878}}  # bone frame, rest
   - name: rightIndexProximal
     parent: rightHand
     head: [0.002, -0.86, 1.058]
@@ -269,21 +269,21 @@ bones:
     dofs:
       - {name: spread, axis: [0, 0, 1], min_deg: -20, max_deg: 20, posture_key: indexSpread}
       - {name: flexion, axis: [0.994522, 0.104528, 0], min_deg: -20, max_deg: 90, posture_key: indexProximal}
-    collision: {capsule: {a: [0.002879, -0.002182, -0.001533], b: [0.003241, -0.035533, 0.000197], radius: 0.01352}}  # bone frame, rest
+    collision: {capsule: {a: [0.003184, -0.03518, 0.000139], b: [0.003132, -0.002301, -0.001482], radius: 0.01375}}  # bone frame, rest
   - name: rightIndexIntermediate
     parent: rightIndexProximal
     head: [0.006704, -0.904753, 1.058]
     tail: [0.009422, -0.930611, 1.058]
     dofs:
       - {name: flexion, axis: [0.994522, 0.104528, 0], min_deg: 0, max_deg: 110, posture_key: indexIntermediate}
-    collision: {capsule: {a: [-0.000703, -0.001771, -0.000775], b: [0.003218, -0.018482, 0.000861], radius: 0.010661}}  # bone frame, rest
+    collision: {capsule: {a: [-0.00034, -0.00134, -0.000978], b: [0.003149, -0.020181, 0.001247], radius: 0.010531}}  # bone frame, rest
   - name: rightIndexDistal
     parent: rightIndexIntermediate
     head: [0.009422, -0.930611, 1.058]
     tail: [0.011617, -0.951496, 1.058]
     dofs:
       - {name: flexion, axis: [0.994522, 0.104528, 0], min_deg: -5, max_deg: 80, posture_key: indexDistal}
-    collision: {capsule: {a: [-0.000423, -0.002601, 0.000743], b: [0.001994, -0.018461, -0.000027], radius: 0.009442}}  # bone frame, rest
+    collision: {capsule: {a: [-0.000284, -0.002378, 0.000512], b: [0.002013, -0.018754, -0.000003], radius: 0.009149}}  # bone frame, rest
   - name: rightMiddleProximal
     parent: rightHand
     head: [-0.017, -0.86, 1.06]
@@ -291,21 +291,21 @@ bones:
     dofs:
       - {name: spread, axis: [0, 0, 1], min_deg: -20, max_deg: 20, posture_key: middleSpread}
       - {name: flexion, axis: [0.999848, 0.017452, 0], min_deg: -20, max_deg: 90, posture_key: middleProximal}
-    collision: {capsule: {a: [-0.00032, 0.000118, -0.000683], b: [0.000394, -0.033286, 0.000809], radius: 0.014827}}  # bone frame, rest
+    collision: {capsule: {a: [-0.00064, -0.000065, 0.000073], b: [0.000558, -0.036923, 0.000969], radius: 0.014038}}  # bone frame, rest
   - name: rightMiddleIntermediate
     parent: rightMiddleProximal
     head: [-0.01618, -0.906993, 1.06]
     tail: [-0.015691, -0.934989, 1.06]
     dofs:
       - {name: flexion, axis: [0.999848, 0.017452, 0], min_deg: 0, max_deg: 110, posture_key: middleIntermediate}
-    collision: {capsule: {a: [-0.000555, -0.002373, 0.000918], b: [0.000749, -0.020228, -0.000949], radius: 0.01068}}  # bone frame, rest
+    collision: {capsule: {a: [0.000297, -0.001292, 0.000082], b: [-0.000212, -0.02663, -0.000667], radius: 0.009821}}  # bone frame, rest
   - name: rightMiddleDistal
     parent: rightMiddleIntermediate
     head: [-0.015691, -0.934989, 1.06]
     tail: [-0.015325, -0.955985, 1.06]
     dofs:
       - {name: flexion, axis: [0.999848, 0.017452, 0], min_deg: -5, max_deg: 80, posture_key: middleDistal}
-    collision: {capsule: {a: [0.000057, -0.0015, -0.001024], b: [0.000226, -0.018342, -0.000163], radius: 0.009718}}  # bone frame, rest
+    collision: {capsule: {a: [0.000201, -0.017892, -0.000185], b: [0.00077, -0.001776, -0.001232], radius: 0.010164}}  # bone frame, rest
   - name: rightRingProximal
     parent: rightHand
     head: [-0.036, -0.855, 1.058]
@@ -313,21 +313,21 @@ bones:
     dofs:
       - {name: spread, axis: [0, 0, 1], min_deg: -20, max_deg: 20, posture_key: ringSpread}
       - {name: flexion, axis: [0.996195, -0.087156, 0], min_deg: -20, max_deg: 90, posture_key: ringProximal}
-    collision: {capsule: {a: [-0.00286, -0.029645, 0.00027], b: [0.000547, 0.000629, -0.001213], radius: 0.01618}}  # bone frame, rest
+    collision: {capsule: {a: [-0.002937, -0.03078, 0.000221], b: [0.00006, -0.002265, -0.00065], radius: 0.015235}}  # bone frame, rest
   - name: rightRingIntermediate
     parent: rightRingProximal
     head: [-0.039748, -0.897836, 1.058]
     tail: [-0.042101, -0.924734, 1.058]
     dofs:
       - {name: flexion, axis: [0.996195, -0.087156, 0], min_deg: 0, max_deg: 110, posture_key: ringIntermediate}
-    collision: {capsule: {a: [-0.003511, -0.024526, 0.000621], b: [0.000627, -0.001386, 0.000228], radius: 0.009758}}  # bone frame, rest
+    collision: {capsule: {a: [-0.002999, -0.023844, 0.000617], b: [0.000436, -0.000779, 0.000211], radius: 0.009479}}  # bone frame, rest
   - name: rightRingDistal
     parent: rightRingIntermediate
     head: [-0.042101, -0.924734, 1.058]
     tail: [-0.043844, -0.944658, 1.058]
     dofs:
       - {name: flexion, axis: [0.996195, -0.087156, 0], min_deg: -5, max_deg: 80, posture_key: ringDistal}
-    collision: {capsule: {a: [-0.001501, -0.017792, -0.00036], b: [0.000474, -0.004675, 0.000576], radius: 0.008871}}  # bone frame, rest
+    collision: {capsule: {a: [-0.001399, -0.017509, -0.000341], b: [0.00039, -0.000382, 0.000855], radius: 0.009163}}  # bone frame, rest
   - name: rightLittleProximal
     parent: rightHand
     head: [-0.054, -0.847, 1.055]
@@ -335,45 +335,45 @@ bones:
     dofs:
       - {name: spread, axis: [0, 0, 1], min_deg: -20, max_deg: 20, posture_key: littleSpread}
       - {name: flexion, axis: [0.978148, -0.207912, 0], min_deg: -20, max_deg: 90, posture_key: littleProximal}
-    collision: {capsule: {a: [-0.004214, -0.005952, 0.001158], b: [-0.004413, -0.017391, 0.00015], radius: 0.018025}}  # bone frame, rest
+    collision: {capsule: {a: [-0.005028, -0.007838, -0.001103], b: [-0.004596, -0.017587, 0.000014], radius: 0.017757}}  # bone frame, rest
   - name: rightLittleIntermediate
     parent: rightLittleProximal
     head: [-0.061069, -0.880257, 1.055]
     tail: [-0.065435, -0.900798, 1.055]
     dofs:
       - {name: flexion, axis: [0.978148, -0.207912, 0], min_deg: 0, max_deg: 110, posture_key: littleIntermediate}
-    collision: {capsule: {a: [-0.003976, -0.016448, 0], b: [-0.00009, -0.001777, 0], radius: 0.008369}}  # bone frame, rest
+    collision: {capsule: {a: [-0.00346, -0.01653, 0], b: [-0.000435, -0.000807, 0], radius: 0.008306}}  # bone frame, rest
   - name: rightLittleDistal
     parent: rightLittleIntermediate
     head: [-0.065435, -0.900798, 1.055]
     tail: [-0.069385, -0.919383, 1.055]
     dofs:
       - {name: flexion, axis: [0.978148, -0.207912, 0], min_deg: -5, max_deg: 80, posture_key: littleDistal}
-    collision: {capsule: {a: [-0.000653, -0.002092, 0], b: [-0.003158, -0.01712, 0], radius: 0.007622}}  # bone frame, rest
+    collision: {capsule: {a: [-0.00097, -0.002243, 0], b: [-0.003026, -0.01685, 0], radius: 0.007912}}  # bone frame, rest
   - name: rightUpperLeg
     parent: hips
     head: [0.02, -0.09, 0.555]
     tail: [0.455, -0.1, 0.51]
     dofs: []
-    collision: {capsule: {a: [0.053942, -0.010796, -0.011434], b: [0.381602, -0.003052, -0.025461], radius: 0.110414}}  # bone frame, rest
+    collision: {capsule: {a: [0.036308, -0.022204, -0.018209], b: [0.35585, 0.001281, -0.021813], radius: 0.121185}}  # bone frame, rest
   - name: rightLowerLeg
     parent: rightUpperLeg
     head: [0.455, -0.1, 0.51]
     tail: [0.455, -0.1, 0.095]
     dofs: []
-    collision: {capsule: {a: [-0.026768, 0.000582, -0.448769], b: [0.010127, -0.00043, -0.032515], radius: 0.065273}}  # bone frame, rest
+    collision: {capsule: {a: [-0.017645, 0.002735, -0.403539], b: [0.010532, -0.00132, -0.02111], radius: 0.066588}}  # bone frame, rest
   - name: rightFoot
     parent: rightLowerLeg
     head: [0.455, -0.1, 0.095]
     tail: [0.585, -0.1, 0.025]
     dofs: []
-    collision: {capsule: {a: [0.012241, -0.000846, -0.056808], b: [0.086383, -0.002712, -0.04253], radius: 0.072948}}  # bone frame, rest
+    collision: {capsule: {a: [-0.00017, -0.003082, -0.053498], b: [0.090169, -0.001824, -0.040992], radius: 0.070006}}  # bone frame, rest
   - name: rightToes
     parent: rightFoot
     head: [0.585, -0.1, 0.025]
     tail: [0.645, -0.1, 0.025]
     dofs: []
-    collision: {capsule: {a: [0.043651, -0.016383, 0.005], b: [0.046186, 0.026278, 0.005], radius: 0.045873}}  # bone frame, rest
+    collision: {capsule: {a: [0.041531, -0.013981, 0.003835], b: [0.04388, 0.026214, 0.002771], radius: 0.055951}}  # bone frame, rest
 postures:  # radians, side-less keys; applies to either hand
   fist: {thumbMetacarpal: 0.8, thumbProximal: 0.9425, thumbDistal: 1.2566, indexProximal: 1.4137, indexSpread: 0, indexIntermediate: 1.7279, indexDistal: 1.2566, middleProximal: 1.4137, middleSpread: 0, middleIntermediate: 1.7279, middleDistal: 1.2566, ringProximal: 1.4137, ringSpread: 0, ringIntermediate: 1.7279, ringDistal: 1.2566, littleProximal: 1.4137, littleSpread: 0, littleIntermediate: 1.7279, littleDistal: 1.2566}
   open: {thumbMetacarpal: 0, thumbProximal: 0, thumbDistal: 0, indexProximal: 0, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}

@@ -17,13 +17,17 @@ using Eigen::Matrix3d;
 using Eigen::Vector3d;
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-Vector3d mirrorY(const Vector3d& v) { return {v.x(), -v.y(), v.z()}; }
+Vector3d mirrorY(const Vector3d& v) {
+  return {v.x(), -v.y(), v.z()};
+}
 
 // The mirror image of a grasp across the object's XZ plane, for the other hand.
 EffectorGrasp mirrored(const EffectorGrasp& g) {
   const Matrix3d M = Vector3d(1, -1, 1).asDiagonal();
   EffectorGrasp out = g;
-  out.effector = g.effector == "left_hand" ? "right_hand" : g.effector == "right_hand" ? "left_hand" : g.effector;
+  out.effector = g.effector == "left_hand"    ? "right_hand"
+                 : g.effector == "right_hand" ? "left_hand"
+                                              : g.effector;
   out.object_from_effector.linear() = M * g.object_from_effector.linear() * M;
   out.object_from_effector.translation() = mirrorY(g.object_from_effector.translation());
   return out;
@@ -56,8 +60,8 @@ EffectorGrasp palmGrasp(const Skeleton& sk, Side side, const Vector3d& c, const 
 }
 
 // A left-hand pinch on a wire at `p` with tangent `t`, approaching along `a` (a _|_ t).
-EffectorGrasp pinchGrasp(const Skeleton& sk, const Vector3d& p, const Vector3d& t, const Vector3d& a,
-                         const HandPosture& posture) {
+EffectorGrasp pinchGrasp(const Skeleton& sk, const Vector3d& p, const Vector3d& t,
+                         const Vector3d& a, const HandPosture& posture) {
   const HandContact hc = handContact(sk, Side::kLeft);
   Matrix3d object_frame;
   object_frame << t.cross(a), t, a;  // closing, wire, approach (as pinch_frame's columns)
@@ -131,7 +135,8 @@ std::vector<Grasp> glassesGrasps(const Skeleton& sk) {
   }
   // The first 70 left-hand grasps hold a temple, the rest a rim.
   std::vector<Grasp> out;
-  for (std::size_t i = 0; i < left.size(); ++i) out.push_back({i < 70 ? "temple_pinch" : "rim_pinch", {left[i]}});
+  for (std::size_t i = 0; i < left.size(); ++i)
+    out.push_back({i < 70 ? "temple_pinch" : "rim_pinch", {left[i]}});
   for (std::size_t i = 0; i < left.size(); ++i)
     out.push_back({i < 70 ? "temple_pinch" : "rim_pinch", {mirrored(left[i])}});
   return out;
@@ -156,12 +161,14 @@ std::vector<Grasp> chessBoxGrasps(const Skeleton& sk) {
     return palmGrasp(sk, side, c, f.n, thumb, "palm", palm);
   };
   std::vector<Grasp> out;
-  const std::pair<const Face*, const Face*> pairs[4] = {{&py, &ny}, {&ny, &py}, {&px, &nx}, {&nx, &px}};
+  const std::pair<const Face*, const Face*> pairs[4] = {
+      {&py, &ny}, {&ny, &py}, {&px, &nx}, {&nx, &px}};
   const std::pair<int, int> slots[7] = {{-1, -1}, {0, 0}, {1, 1}, {-1, 0}, {0, -1}, {0, 1}, {1, 0}};
   for (const auto& [fl, fr] : pairs)
     for (const auto& [sl, sr] : slots)
       for (double tilt : {-30.0, 0.0, 30.0})
-        out.push_back({"two_hand_squeeze", {handOn(Side::kLeft, *fl, sl, tilt), handOn(Side::kRight, *fr, sr, tilt)}});
+        out.push_back({"two_hand_squeeze",
+                       {handOn(Side::kLeft, *fl, sl, tilt), handOn(Side::kRight, *fr, sr, tilt)}});
   // Gripper on a handle: 2 ends x 3 positions along the grip x 2 approaches (outside, above).
   std::vector<EffectorGrasp> gripper;
   for (double sx : {1.0, -1.0})
@@ -174,8 +181,9 @@ std::vector<Grasp> chessBoxGrasps(const Skeleton& sk) {
     for (int slot : {-1, 0, 1})
       for (double tilt : {-30.0, 0.0, 30.0})
         for (const auto& gg : gripper)
-          out.push_back({"hands_and_gripper",
-                         {handOn(Side::kLeft, *fl, slot, tilt), handOn(Side::kRight, *fr, slot, tilt), gg}});
+          out.push_back(
+              {"hands_and_gripper",
+               {handOn(Side::kLeft, *fl, slot, tilt), handOn(Side::kRight, *fr, slot, tilt), gg}});
   return out;
 }
 
@@ -184,25 +192,31 @@ std::vector<Grasp> chessBoxGrasps(const Skeleton& sk) {
 std::vector<Grasp> barGrasps(const Skeleton& sk) {
   const HandPosture wrap = wrapPosture(sk, kBarRadius);
   const double grip_mid = kBarLength / 2 - kBarGripLength / 2;
-  const double stations[6] = {grip_mid - 0.02, grip_mid + 0.02, -0.03, 0.03, -grip_mid - 0.02, -grip_mid + 0.02};
+  const double stations[6] = {grip_mid - 0.02,  grip_mid + 0.02, -0.03, 0.03,
+                              -grip_mid - 0.02, -grip_mid + 0.02};
   std::vector<Grasp> out;
   for (Side side : {Side::kLeft, Side::kRight})
     for (double x : stations)
       for (int k = 0; k < 6; ++k) {
-        const Vector3d radial = around(Vector3d::UnitX(), Vector3d::UnitZ(), (k < 5 ? k - 2 : 4) * 45.0 * kDeg);
+        const Vector3d radial =
+            around(Vector3d::UnitX(), Vector3d::UnitZ(), (k < 5 ? k - 2 : 4) * 45.0 * kDeg);
         for (double thumb : {1.0, -1.0}) {
           const Vector3d c = Vector3d(x, 0, kBarRadius) + kBarRadius * radial;
-          const std::string region = std::abs(x) < 0.1 ? "centre" : (x > 0 ? "red_end" : "blue_end");
-          out.push_back({"wrap_" + region,
-                         {palmGrasp(sk, side, c, radial, Vector3d(thumb, 0, 0), "wrap_30mm", wrap)}});
+          const std::string region =
+              std::abs(x) < 0.1 ? "centre" : (x > 0 ? "red_end" : "blue_end");
+          out.push_back(
+              {"wrap_" + region,
+               {palmGrasp(sk, side, c, radial, Vector3d(thumb, 0, 0), "wrap_30mm", wrap)}});
         }
       }
   for (double x : stations)
     for (int k = 0; k < 6; ++k) {
-      const Vector3d radial = around(Vector3d::UnitX(), Vector3d::UnitZ(), (k < 5 ? k - 2 : 4) * 45.0 * kDeg);
+      const Vector3d radial =
+          around(Vector3d::UnitX(), Vector3d::UnitZ(), (k < 5 ? k - 2 : 4) * 45.0 * kDeg);
       const std::string region = std::abs(x) < 0.1 ? "centre" : (x > 0 ? "red_end" : "blue_end");
-      out.push_back({"gripper_" + region,
-                     {gripperGrasp(Vector3d(x, 0, kBarRadius), -radial, Vector3d::UnitX(), kBarRadius)}});
+      out.push_back(
+          {"gripper_" + region,
+           {gripperGrasp(Vector3d(x, 0, kBarRadius), -radial, Vector3d::UnitX(), kBarRadius)}});
     }
   return out;
 }
@@ -229,7 +243,8 @@ std::vector<Grasp> mugGrasps(const Skeleton& sk) {
   for (int k = 1; k <= 7; ++k) {
     const double a = 45.0 * k * kDeg;
     const Vector3d radial(std::cos(a), std::sin(a), 0);
-    left.push_back(palmGrasp(sk, Side::kLeft, axis_base + Vector3d(0, 0, 0.05) + kMugRadius * radial, radial,
+    left.push_back(palmGrasp(sk, Side::kLeft,
+                             axis_base + Vector3d(0, 0, 0.05) + kMugRadius * radial, radial,
                              Vector3d::UnitZ(), "wrap_82mm", wrap));
     family.push_back("body_wrap");
   }
@@ -238,14 +253,16 @@ std::vector<Grasp> mugGrasps(const Skeleton& sk) {
   for (std::size_t i = 0; i < left.size(); ++i) out.push_back({family[i], {mirrored(left[i])}});
   for (int k = 0; k < 4; ++k) {
     const double a = 30.0 * k * kDeg;
-    out.push_back({"gripper_top", {gripperGrasp(axis_base + Vector3d(0, 0, 0.06), {0, 0, -1},
-                                                {std::cos(a), std::sin(a), 0}, kMugRadius)}});
+    out.push_back({"gripper_top",
+                   {gripperGrasp(axis_base + Vector3d(0, 0, 0.06), {0, 0, -1},
+                                 {std::cos(a), std::sin(a), 0}, kMugRadius)}});
   }
   for (int k = 1; k <= 7; ++k) {
     const double a = 45.0 * k * kDeg;
     const Vector3d radial(std::cos(a), std::sin(a), 0);
-    out.push_back({"gripper_side", {gripperGrasp(axis_base + Vector3d(0, 0, 0.05), -radial, Vector3d::UnitZ(),
-                                                 0.012)}});
+    out.push_back(
+        {"gripper_side",
+         {gripperGrasp(axis_base + Vector3d(0, 0, 0.05), -radial, Vector3d::UnitZ(), 0.012)}});
   }
   return out;
 }
@@ -267,27 +284,33 @@ std::vector<Grasp> makeGraspSet(const std::string& object) {
 
 std::string generateGraspSets(const std::string& dir, std::string& report) {
   const std::map<std::string, std::string> rules = {
-      {"glasses", "pinches on the temples (7 stations x 5 approach directions 30 deg apart, centred on "
-                  "'from above') and on the upper rims (6 stations per rim x from above/front/behind); "
-                  "left-hand grasps, each mirrored for the right hand"},
-      {"chess_box", "two_arm: palms on opposite faces (4 ordered face pairs x 7 station pairs x thumb "
-                    "tilt -30/0/+30 deg); three_arm: palms on the long faces (2 orders x 3 stations x 3 "
-                    "tilts) x the gripper on an end handle (2 ends x 3 stations x from outside/above)"},
-      {"bar", "power grasps at the red end, the centre and the blue end (2 stations each) x 6 "
-              "directions round the bar x thumb towards +X/-X, per hand; gripper at the same stations x "
-              "6 directions"},
-      {"mug", "handle pinches (5 points x 2 approaches) and body wraps (7 directions away from the "
-              "handle), per hand (mirrored); gripper from above (4 rolls) and from the side (7)"},
+      {"glasses",
+       "pinches on the temples (7 stations x 5 approach directions 30 deg apart, centred on "
+       "'from above') and on the upper rims (6 stations per rim x from above/front/behind); "
+       "left-hand grasps, each mirrored for the right hand"},
+      {"chess_box",
+       "two_arm: palms on opposite faces (4 ordered face pairs x 7 station pairs x thumb "
+       "tilt -30/0/+30 deg); three_arm: palms on the long faces (2 orders x 3 stations x 3 "
+       "tilts) x the gripper on an end handle (2 ends x 3 stations x from outside/above)"},
+      {"bar",
+       "power grasps at the red end, the centre and the blue end (2 stations each) x 6 "
+       "directions round the bar x thumb towards +X/-X, per hand; gripper at the same stations x "
+       "6 directions"},
+      {"mug",
+       "handle pinches (5 points x 2 approaches) and body wraps (7 directions away from the "
+       "handle), per hand (mirrored); gripper from above (4 rolls) and from the side (7)"},
   };
   for (const auto& [object, rule] : rules) {
     const std::vector<Grasp> grasps = makeGraspSet(object);
     std::map<std::string, int> counts;
     for (const auto& g : grasps) ++counts[className(g.effectors.size())];
     std::ostringstream y;
-    y << "# Generated by make_assets (assets/src/grasps.cpp); do not edit. Schema: docs/grasp-sets.md.\n"
+    y << "# Generated by make_assets (assets/src/grasps.cpp); do not edit. Schema: "
+         "docs/grasp-sets.md.\n"
       << "object: " << object << "\n"
       << "asset: " << object << ".glb\n"
-      << "frame: object frame, Z up, X forward, origin at the bottom centre of the bounding box, metres\n"
+      << "frame: object frame, Z up, X forward, origin at the bottom centre of the bounding box, "
+         "metres\n"
       << "poses: object_from_effector; left_hand/right_hand = that hand bone's frame "
          "(../human/human.rig.yaml), gripper = link 'tool' of ../robots/arm6/arm6.urdf\n"
       << "rule: \"" << rule << "\"\n"
@@ -296,11 +319,12 @@ std::string generateGraspSets(const std::string& dir, std::string& report) {
       << "grasps:\n";
     for (std::size_t i = 0; i < grasps.size(); ++i) {
       const Grasp& g = grasps[i];
-      y << "  - id: " << i << "\n    class: " << className(g.effectors.size()) << "\n    family: " << g.family
-        << "\n    effectors:\n";
+      y << "  - id: " << i << "\n    class: " << className(g.effectors.size())
+        << "\n    family: " << g.family << "\n    effectors:\n";
       for (const auto& e : g.effectors) {
         const Eigen::Quaterniond q(e.object_from_effector.linear());
-        y << "      - effector: " << e.effector << "\n        position: " << vec(e.object_from_effector.translation())
+        y << "      - effector: " << e.effector
+          << "\n        position: " << vec(e.object_from_effector.translation())
           << "\n        orientation_wxyz: " << quatWxyz(q) << "\n        posture: " << e.posture
           << "\n        fingers: {";
         bool first = true;
@@ -318,7 +342,8 @@ std::string generateGraspSets(const std::string& dir, std::string& report) {
         y << "}\n";
       }
     }
-    if (auto e = writeText(dir + "/props/" + object + ".grasps.yaml", y.str()); !e.empty()) return e;
+    if (auto e = writeText(dir + "/props/" + object + ".grasps.yaml", y.str()); !e.empty())
+      return e;
     report += object + ".grasps.yaml: " + std::to_string(grasps.size()) + " grasps (one_arm " +
               std::to_string(counts["one_arm"]) + ", two_arm " + std::to_string(counts["two_arm"]) +
               ", three_arm " + std::to_string(counts["three_arm"]) + ")\n";

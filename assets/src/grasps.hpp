@@ -13,16 +13,16 @@ namespace intent::assets {
 
 // One effector's part of a grasp.
 struct EffectorGrasp {
-  std::string effector;                       // "left_hand", "right_hand" or "gripper"
-  Eigen::Isometry3d object_from_effector;     // hand bone frame / URDF "tool" frame
-  std::string posture;                        // named posture ("pinch", "palm", "closed"...)
-  std::map<std::string, double> fingers;      // radians: 19 hand values or 3 gripper values
+  std::string effector;                    // "left_hand", "right_hand" or "gripper"
+  Eigen::Isometry3d object_from_effector;  // hand bone frame / URDF "tool" frame
+  std::string posture;                     // named posture ("pinch", "palm", "closed"...)
+  std::map<std::string, double> fingers;   // radians: 19 hand values or 3 gripper values
 };
 
 // One grasp: all effectors hold at once.
 struct Grasp {
-  std::string family;                         // the rule that produced it ("temple_pinch")
-  std::vector<EffectorGrasp> effectors;       // 1, 2 or 3 entries
+  std::string family;                    // the rule that produced it ("temple_pinch")
+  std::vector<EffectorGrasp> effectors;  // 1, 2 or 3 entries
 };
 
 // The grasp set of a prop by name ("glasses", "chess_box", "bar", "mug").

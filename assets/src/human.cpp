@@ -20,11 +20,17 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kStature = 1.75;  // metres
 
 // Mirror across the sagittal plane (y -> -y).
-Vector3d mirror(const Vector3d& v) { return {v.x(), -v.y(), v.z()}; }
+Vector3d mirror(const Vector3d& v) {
+  return {v.x(), -v.y(), v.z()};
+}
 // Mirror of a rotation axis (a pseudo-vector): -M a, so equal angles give mirrored motion.
-Vector3d mirrorAxis(const Vector3d& a) { return -mirror(a); }
+Vector3d mirrorAxis(const Vector3d& a) {
+  return -mirror(a);
+}
 
-std::string sideName(Side s) { return s == Side::kLeft ? "left" : "right"; }
+std::string sideName(Side s) {
+  return s == Side::kLeft ? "left" : "right";
+}
 std::string capitalised(std::string s) {
   s[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(s[0])));
   return s;
@@ -33,16 +39,24 @@ std::string capitalised(std::string s) {
 // Hand layout (left hand, offsets from the wrist, palm down, fingers along +Y).
 struct FingerLayout {
   const char* name;
-  Vector3d knuckle;         // MCP joint offset from the wrist
-  double splay_deg;         // rotation of the rest direction towards the thumb (+X)
-  double length[3];         // proximal, intermediate, distal phalanx, metres
-  double radius[4];         // at MCP, PIP, DIP, tip
+  Vector3d knuckle;  // MCP joint offset from the wrist
+  double splay_deg;  // rotation of the rest direction towards the thumb (+X)
+  double length[3];  // proximal, intermediate, distal phalanx, metres
+  double radius[4];  // at MCP, PIP, DIP, tip
 };
 const FingerLayout kFingers[4] = {
     {"index", {0.027, 0.094, -0.002}, 6.0, {0.045, 0.026, 0.021}, {0.0094, 0.0086, 0.0078, 0.0070}},
     {"middle", {0.008, 0.094, 0.000}, 1.0, {0.047, 0.028, 0.021}, {0.0097, 0.0088, 0.0080, 0.0071}},
-    {"ring", {-0.011, 0.089, -0.002}, -5.0, {0.043, 0.027, 0.020}, {0.0092, 0.0083, 0.0075, 0.0067}},
-    {"little", {-0.029, 0.081, -0.005}, -12.0, {0.034, 0.021, 0.019}, {0.0082, 0.0074, 0.0068, 0.0060}},
+    {"ring",
+     {-0.011, 0.089, -0.002},
+     -5.0,
+     {0.043, 0.027, 0.020},
+     {0.0092, 0.0083, 0.0075, 0.0067}},
+    {"little",
+     {-0.029, 0.081, -0.005},
+     -12.0,
+     {0.034, 0.021, 0.019},
+     {0.0082, 0.0074, 0.0068, 0.0060}},
 };
 const Vector3d kThumbBase(0.024, 0.032, -0.014);
 const Vector3d kThumbDir = Vector3d(0.60, 0.75, -0.26).normalized();
@@ -66,7 +80,7 @@ struct Prim {
   Vector3d radii = Vector3d::Ones();                    // ellipsoid radii / box half extents
   double round = 0;                                     // box rounding
   std::string bone, material;
-  double blend = 0.02;                                  // smooth-union radius with what precedes
+  double blend = 0.02;  // smooth-union radius with what precedes
 };
 
 double primDistance(const Prim& p, const Vector3d& x) {
@@ -207,8 +221,12 @@ DofDef dof(std::string name, Vector3d axis, double min_deg, double max_deg, std:
 const Vector3d kShoulderJoint(-0.025, 0.185, 1.06);
 const double kUpperArm = 0.186 * kStature;  // 0.3255 m (Winter)
 const double kForearm = 0.146 * kStature;   // 0.2555 m (Winter)
-Vector3d elbowJoint() { return kShoulderJoint + Vector3d(0, kUpperArm, 0); }
-Vector3d wristJoint() { return elbowJoint() + Vector3d(0, kForearm, 0); }
+Vector3d elbowJoint() {
+  return kShoulderJoint + Vector3d(0, kUpperArm, 0);
+}
+Vector3d wristJoint() {
+  return elbowJoint() + Vector3d(0, kForearm, 0);
+}
 
 }  // namespace
 
@@ -350,7 +368,8 @@ namespace {
 struct Tip {
   Vector3d point, pad_normal;
 };
-Tip fingerTip(const Skeleton& sk, Side side, const HandPosture& posture, const std::string& finger) {
+Tip fingerTip(const Skeleton& sk, Side side, const HandPosture& posture,
+              const std::string& finger) {
   std::map<std::string, std::vector<double>> q;
   applyHandPosture(sk, side, posture, q);
   const auto world = poseSkeleton(sk, q);
@@ -363,8 +382,8 @@ Tip fingerTip(const Skeleton& sk, Side side, const HandPosture& posture, const s
   Tip t;
   t.point = hand_from_distal * (d.tail - d.head);
   // The pad faces the palm side at rest; the thumb's pad faces across the palm (towards -X).
-  const Vector3d rest_pad = finger == "thumb" ? Vector3d(-0.62, 0.75, -0.3).normalized()
-                                              : Vector3d(0, 0, -1);
+  const Vector3d rest_pad =
+      finger == "thumb" ? Vector3d(-0.62, 0.75, -0.3).normalized() : Vector3d(0, 0, -1);
   t.pad_normal = hand_from_distal.linear() * (side == Side::kLeft ? rest_pad : mirror(rest_pad));
   return t;
 }
@@ -460,7 +479,8 @@ HandPosture wrapPosture(const Skeleton& sk, double radius) {
     double chord[3];
     for (int k = 0; k < 3; ++k) chord[k] = 2.0 * std::asin(std::min(1.0, f.length[k] / (2 * rho)));
     const std::string n = f.name;
-    const double values[3] = {0.5 * chord[0], 0.5 * (chord[0] + chord[1]), 0.5 * (chord[1] + chord[2])};
+    const double values[3] = {0.5 * chord[0], 0.5 * (chord[0] + chord[1]),
+                              0.5 * (chord[1] + chord[2])};
     const char* segs[3] = {"Proximal", "Intermediate", "Distal"};
     for (int k = 0; k < 3; ++k) {
       const auto [lo, hi] = postureLimits(sk, n + segs[k]);
@@ -543,9 +563,12 @@ Shape bodyShape() {
                    ankle = Y({0.455, 0.10, 0.095});
     P.push_back(cone(hip, knee, 0.082, 0.054, s_ + "UpperLeg", trousers, 0.05));
     P.push_back(cone(knee, ankle, 0.051, 0.036, s_ + "LowerLeg", trousers, 0.02));
-    P.push_back(ellipsoid(Y({0.44, 0.10, 0.35}), {0.05, 0.046, 0.09}, s_ + "LowerLeg", trousers, 0.03));
-    P.push_back(roundBox(Y({0.48, 0.10, 0.045}), {0.085, 0.046, 0.045}, 0.025, s_ + "Foot", shoes, 0.02));
-    P.push_back(roundBox(Y({0.605, 0.10, 0.030}), {0.055, 0.045, 0.030}, 0.022, s_ + "Toes", shoes, 0.02));
+    P.push_back(
+        ellipsoid(Y({0.44, 0.10, 0.35}), {0.05, 0.046, 0.09}, s_ + "LowerLeg", trousers, 0.03));
+    P.push_back(
+        roundBox(Y({0.48, 0.10, 0.045}), {0.085, 0.046, 0.045}, 0.025, s_ + "Foot", shoes, 0.02));
+    P.push_back(
+        roundBox(Y({0.605, 0.10, 0.030}), {0.055, 0.045, 0.030}, 0.022, s_ + "Toes", shoes, 0.02));
   }
   // Eyes: hard union, so they stay distinct dark beads.
   for (double y : {0.032, -0.032}) {
@@ -634,7 +657,8 @@ VertexWeights skinWeights(const Skeleton& sk, const Vector3d& p, int owner,
   std::vector<std::pair<double, int>> w;
   for (int b : candidateBones(sk, owner)) {
     double d = 1e9;
-    for (const auto& [a, c] : segs[static_cast<std::size_t>(b)]) d = std::min(d, segmentDistance(p, a, c));
+    for (const auto& [a, c] : segs[static_cast<std::size_t>(b)])
+      d = std::min(d, segmentDistance(p, a, c));
     d = std::max(d, 1e-4);
     w.emplace_back(std::pow(1.0 / d, 6.0), b);
   }
@@ -688,7 +712,9 @@ Capsule fitCapsule(const std::vector<Vector3d>& pts) {
   return {mean + t0 * axis, mean + t1 * axis, r * 1.0001 + 1e-5};
 }
 
-std::string degrees(double rad) { return num(rad / kDeg, 3); }
+std::string degrees(double rad) {
+  return num(rad / kDeg, 3);
+}
 
 }  // namespace
 
@@ -721,7 +747,8 @@ std::string generateHuman(const std::string& assets_dir, std::string& report) {
   };
   std::size_t nv = skin_mesh.positions.size();
   std::vector<int> vertex_material(nv);
-  std::vector<std::vector<double>> material_distance(nv, std::vector<double>(materials.size(), 1e9));
+  std::vector<std::vector<double>> material_distance(nv,
+                                                     std::vector<double>(materials.size(), 1e9));
   std::vector<VertexWeights> weights(nv);
   for (std::size_t v = 0; v < nv; ++v) {
     const Prim& p = owner_shape[v]->nearest(skin_mesh.positions[v]);
@@ -731,18 +758,73 @@ std::string generateHuman(const std::string& assets_dir, std::string& report) {
     weights[v] = skinWeights(sk, skin_mesh.positions[v], sk.find(p.bone), segs);
   }
 
+  // 2b. Smooth the weights over the surface (a few Jacobi steps of w <- (w + mean of the
+  //     neighbours' w) / 2): owners change abruptly between neighbouring vertices, weights must
+  //     not. Then keep the top four again and renormalise.
+  {
+    std::vector<std::vector<std::uint32_t>> neighbours(nv);
+    for (const auto& t : skin_mesh.triangles)
+      for (int k = 0; k < 3; ++k) {
+        neighbours[t[k]].push_back(t[(k + 1) % 3]);
+        neighbours[t[k]].push_back(t[(k + 2) % 3]);
+      }
+    std::vector<std::map<int, double>> w(nv);
+    for (std::size_t v = 0; v < nv; ++v)
+      for (int k = 0; k < 4; ++k)
+        if (weights[v].weight[k] > 0) w[v][weights[v].joint[k]] += weights[v].weight[k];
+    for (int iteration = 0; iteration < 4; ++iteration) {
+      std::vector<std::map<int, double>> next(nv);
+      for (std::size_t v = 0; v < nv; ++v) {
+        next[v] = w[v];
+        for (auto& [j, x] : next[v]) x *= 0.5;
+        if (neighbours[v].empty()) {
+          next[v] = w[v];
+          continue;
+        }
+        const double share = 0.5 / static_cast<double>(neighbours[v].size());
+        for (std::uint32_t n : neighbours[v])
+          for (const auto& [j, x] : w[n]) next[v][j] += share * x;
+      }
+      w.swap(next);
+    }
+    for (std::size_t v = 0; v < nv; ++v) {
+      std::vector<std::pair<double, int>> sorted;
+      for (const auto& [j, x] : w[v]) sorted.emplace_back(x, j);
+      std::sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) {
+        return a.first != b.first ? a.first > b.first : a.second < b.second;
+      });
+      sorted.resize(std::min<std::size_t>(sorted.size(), 4));
+      double total = 0;
+      for (const auto& e : sorted) total += e.first;
+      std::vector<std::pair<double, int>> kept;
+      for (const auto& e : sorted)
+        if (e.first / total >= 0.01) kept.push_back(e);
+      total = 0;
+      for (const auto& e : kept) total += e.first;
+      VertexWeights out;
+      for (std::size_t k = 0; k < kept.size(); ++k) {
+        out.joint[k] = kept[k].second;
+        out.weight[k] = kept[k].first / total;
+      }
+      weights[v] = out;
+    }
+  }
+
   // 3. Cut triangles that straddle two materials along the boundary where the two materials'
   //    primitive distances are equal, so seams between cloth and skin are smooth curves.
   std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> cut_vertex;
   const auto cutEdge = [&](std::uint32_t a, std::uint32_t b, int ma, int mb) {
     const auto key = std::minmax(a, b);
     if (const auto it = cut_vertex.find(key); it != cut_vertex.end()) return it->second;
-    const auto fa = material_distance[a][static_cast<std::size_t>(ma)] - material_distance[a][static_cast<std::size_t>(mb)];
-    const auto fb = material_distance[b][static_cast<std::size_t>(ma)] - material_distance[b][static_cast<std::size_t>(mb)];
+    const auto fa = material_distance[a][static_cast<std::size_t>(ma)] -
+                    material_distance[a][static_cast<std::size_t>(mb)];
+    const auto fb = material_distance[b][static_cast<std::size_t>(ma)] -
+                    material_distance[b][static_cast<std::size_t>(mb)];
     const double t = std::clamp(fa / (fa - fb), 0.02, 0.98);
     const auto id = static_cast<std::uint32_t>(skin_mesh.positions.size());
     skin_mesh.positions.push_back((1 - t) * skin_mesh.positions[a] + t * skin_mesh.positions[b]);
-    skin_mesh.normals.push_back(((1 - t) * skin_mesh.normals[a] + t * skin_mesh.normals[b]).normalized());
+    skin_mesh.normals.push_back(
+        ((1 - t) * skin_mesh.normals[a] + t * skin_mesh.normals[b]).normalized());
     std::map<int, double> mix;
     for (int k = 0; k < 4; ++k) {
       mix[weights[a].joint[k]] += (1 - t) * weights[a].weight[k];
@@ -779,7 +861,8 @@ std::string generateHuman(const std::string& assets_dir, std::string& report) {
     }
     // Rotate so that vertex 0 is the lone one.
     int lone = m1 == m2 ? 0 : (m0 == m2 ? 1 : 2);
-    const std::uint32_t i = t[static_cast<std::size_t>(lone)], j = t[static_cast<std::size_t>((lone + 1) % 3)],
+    const std::uint32_t i = t[static_cast<std::size_t>(lone)],
+                        j = t[static_cast<std::size_t>((lone + 1) % 3)],
                         k = t[static_cast<std::size_t>((lone + 2) % 3)];
     const int mi = vertex_material[i], mj = vertex_material[j];
     const std::uint32_t pij = cutEdge(i, j, mi, mj), pik = cutEdge(i, k, mi, mj);
@@ -801,8 +884,11 @@ std::string generateHuman(const std::string& assets_dir, std::string& report) {
   for (const BoneDef& b : sk.bones) {
     const Vector3d parent_head =
         b.parent < 0 ? Vector3d::Zero() : sk.bones[static_cast<std::size_t>(b.parent)].head;
-    scene.nodes.push_back({b.name, b.parent < 0 ? 0 : b.parent + first_bone_node,
-                           b.head - parent_head, Eigen::Quaterniond::Identity(), {}});
+    scene.nodes.push_back({b.name,
+                           b.parent < 0 ? 0 : b.parent + first_bone_node,
+                           b.head - parent_head,
+                           Eigen::Quaterniond::Identity(),
+                           {}});
   }
   std::size_t triangles = 0;
   for (std::size_t m = 0; m < materials.size(); ++m) {
@@ -859,15 +945,16 @@ std::string generateHuman(const std::string& assets_dir, std::string& report) {
   for (std::size_t i = 0; i < sk.bones.size(); ++i) {
     const BoneDef& b = sk.bones[i];
     y << "  - name: " << b.name << "\n"
-      << "    parent: " << (b.parent < 0 ? std::string("null") : sk.bones[static_cast<std::size_t>(b.parent)].name)
+      << "    parent: "
+      << (b.parent < 0 ? std::string("null") : sk.bones[static_cast<std::size_t>(b.parent)].name)
       << "\n    head: " << vec(b.head) << "\n    tail: " << vec(b.tail) << "\n";
     if (b.dofs.empty()) {
       y << "    dofs: []\n";
     } else {
       y << "    dofs:\n";
       for (const DofDef& d : b.dofs) {
-        y << "      - {name: " << d.name << ", axis: " << vec(d.axis) << ", min_deg: " << degrees(d.min_rad)
-          << ", max_deg: " << degrees(d.max_rad);
+        y << "      - {name: " << d.name << ", axis: " << vec(d.axis)
+          << ", min_deg: " << degrees(d.min_rad) << ", max_deg: " << degrees(d.max_rad);
         if (!d.posture_key.empty()) y << ", posture_key: " << d.posture_key;
         y << "}\n";
         ++dof_count;
@@ -909,7 +996,8 @@ std::string generateHuman(const std::string& assets_dir, std::string& report) {
     const Vector3d lens_centre_model = eyes_front + Vector3d(0.012, 0, 0);
     const Vector3d origin_model = lens_centre_model - g.lens_centre;
     y << "sites:  # frames on bones, bone frame at rest (model axes)\n"
-      << "  glasses_worn: {bone: head, offset: " << vec(origin_model - sk.bones[static_cast<std::size_t>(sk.find("head"))].head)
+      << "  glasses_worn: {bone: head, offset: "
+      << vec(origin_model - sk.bones[static_cast<std::size_t>(sk.find("head"))].head)
       << "}  # origin of ../props/glasses.glb when worn\n";
   }
   const std::string rig = assets_dir + "/human/human.rig.yaml";
@@ -917,7 +1005,8 @@ std::string generateHuman(const std::string& assets_dir, std::string& report) {
   report += "human.glb: " + std::to_string(sk.bones.size()) + " bones, " +
             std::to_string(dof_count) + " DOFs, " + std::to_string(nv) + " vertices, " +
             std::to_string(triangles) + " triangles, " + std::to_string(scene.meshes.size()) +
-            " meshes; pinch gap " + num(handContact(sk, Side::kLeft).pinch_gap_m * 1000, 2) + " mm\n";
+            " meshes; pinch gap " + num(handContact(sk, Side::kLeft).pinch_gap_m * 1000, 2) +
+            " mm\n";
   return {};
 }
 

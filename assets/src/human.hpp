@@ -18,20 +18,20 @@ namespace intent::assets {
 
 // One rotational degree of freedom of a bone, about an axis fixed in the bone's frame.
 struct DofDef {
-  std::string name;             // e.g. "flexion"; finger DOFs use the posture key instead
-  Eigen::Vector3d axis;         // unit, bone frame (= model axes at rest: rest rotations are identity)
-  double min_rad = 0.0;         // lower limit
-  double max_rad = 0.0;         // upper limit
-  std::string posture_key;      // for finger DOFs: the key in a hand posture ("indexSpread")
+  std::string name;         // e.g. "flexion"; finger DOFs use the posture key instead
+  Eigen::Vector3d axis;     // unit, bone frame (= model axes at rest: rest rotations are identity)
+  double min_rad = 0.0;     // lower limit
+  double max_rad = 0.0;     // upper limit
+  std::string posture_key;  // for finger DOFs: the key in a hand posture ("indexSpread")
 };
 
 // One bone: VRM humanoid name, parent, rest head/tail and DOFs (applied in order).
 struct BoneDef {
-  std::string name;             // VRM 1.0 humanoid bone name
-  int parent = -1;              // index into Skeleton::bones
-  Eigen::Vector3d head;         // rest joint position, model frame
-  Eigen::Vector3d tail;         // rest end point (child joint or tip), model frame
-  std::vector<DofDef> dofs;     // empty = rigid with its parent
+  std::string name;          // VRM 1.0 humanoid bone name
+  int parent = -1;           // index into Skeleton::bones
+  Eigen::Vector3d head;      // rest joint position, model frame
+  Eigen::Vector3d tail;      // rest end point (child joint or tip), model frame
+  std::vector<DofDef> dofs;  // empty = rigid with its parent
 };
 
 // The whole skeleton; parents precede children.

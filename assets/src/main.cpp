@@ -4,10 +4,10 @@
 #include <cstdio>
 #include <string>
 
+#include "assets/src/grasps.hpp"
 #include "assets/src/human.hpp"
 #include "assets/src/props.hpp"
 #include "assets/src/robot.hpp"
-#include "assets/src/grasps.hpp"
 
 int main(int argc, char** argv) {
   const std::string dir = argc > 1 ? argv[1] : INTENT_SOURCE_DIR "/assets";

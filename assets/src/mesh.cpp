@@ -47,7 +47,8 @@ void append(Mesh& mesh, const Mesh& other) {
   const auto base = static_cast<std::uint32_t>(mesh.positions.size());
   mesh.positions.insert(mesh.positions.end(), other.positions.begin(), other.positions.end());
   mesh.normals.insert(mesh.normals.end(), other.normals.begin(), other.normals.end());
-  for (const auto& t : other.triangles) mesh.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  for (const auto& t : other.triangles)
+    mesh.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
 }
 
 Mesh transformed(const Mesh& mesh, const Eigen::Isometry3d& pose) {
@@ -79,7 +80,8 @@ Mesh makeFrustum(double r0, double r1, double height, int segments, const std::s
   for (int i = 0; i < segments; ++i) {
     const double a = 2.0 * kPi * i / segments;
     const Vector3d radial(std::cos(a), std::sin(a), 0.0);
-    const Vector3d n = (std::cos(slope) * radial + std::sin(slope) * Vector3d::UnitZ()).normalized();
+    const Vector3d n =
+        (std::cos(slope) * radial + std::sin(slope) * Vector3d::UnitZ()).normalized();
     m.positions.push_back(r0 * radial);
     m.normals.push_back(n);
     m.positions.push_back(r1 * radial + Vector3d(0, 0, height));
@@ -88,7 +90,8 @@ Mesh makeFrustum(double r0, double r1, double height, int segments, const std::s
   const auto s = static_cast<std::uint32_t>(segments);
   for (std::uint32_t i = 0; i < s; ++i) {
     const std::uint32_t j = (i + 1) % s;
-    const std::uint32_t a0 = base + 2 * i, a1 = base + 2 * i + 1, b0 = base + 2 * j, b1 = base + 2 * j + 1;
+    const std::uint32_t a0 = base + 2 * i, a1 = base + 2 * i + 1, b0 = base + 2 * j,
+                        b1 = base + 2 * j + 1;
     m.triangles.push_back({a0, b0, b1});
     m.triangles.push_back({a0, b1, a1});
   }
@@ -189,7 +192,8 @@ Mesh makeTube(const std::vector<Vector3d>& path, double radius, int sides, bool 
     }
   }
   if (!closed_loop) {
-    // The ring is counter-clockwise about +tangent; the end cap keeps that order, the start reverses.
+    // The ring is counter-clockwise about +tangent; the end cap keeps that order, the start
+    // reverses.
     std::vector<Vector3d> start(rings[0].rbegin(), rings[0].rend());
     addCap(m, start, -tangentAt(0));
     addCap(m, rings[n - 1], tangentAt(n - 1));

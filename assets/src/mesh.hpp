@@ -13,10 +13,10 @@ namespace intent::assets {
 
 // An indexed triangle mesh with per-vertex normals and one material name.
 struct Mesh {
-  std::vector<Eigen::Vector3d> positions;             // metres, in the asset's frame
-  std::vector<Eigen::Vector3d> normals;               // unit, one per position
+  std::vector<Eigen::Vector3d> positions;               // metres, in the asset's frame
+  std::vector<Eigen::Vector3d> normals;                 // unit, one per position
   std::vector<std::array<std::uint32_t, 3>> triangles;  // counter-clockwise seen from outside
-  std::string material;                               // key into the asset's material table
+  std::string material;                                 // key into the asset's material table
 };
 
 // Appends `other` to `mesh` (same material assumed).

@@ -25,7 +25,9 @@ Isometry3d at(const Vector3d& t, const Eigen::Matrix3d& r) {
   return p;
 }
 // Rotation taking +Z to +X (for things built along Z that should lie along X).
-Eigen::Matrix3d zToX() { return Eigen::AngleAxisd(kPi / 2, Vector3d::UnitY()).toRotationMatrix(); }
+Eigen::Matrix3d zToX() {
+  return Eigen::AngleAxisd(kPi / 2, Vector3d::UnitY()).toRotationMatrix();
+}
 
 // A closed lathe surface: `profile` (radius, z) from the axis bottom round to the axis top.
 Mesh makeLathe(const std::vector<Vector2d>& profile, int segments, const std::string& material) {
@@ -48,7 +50,8 @@ Mesh makeLathe(const std::vector<Vector2d>& profile, int segments, const std::st
     const auto S = static_cast<std::uint32_t>(segments);
     for (std::uint32_t s = 0; s < S; ++s) {
       const std::uint32_t t = (s + 1) % S;
-      const std::uint32_t a0 = base + 2 * s, b0 = base + 2 * s + 1, a1 = base + 2 * t, b1 = base + 2 * t + 1;
+      const std::uint32_t a0 = base + 2 * s, b0 = base + 2 * s + 1, a1 = base + 2 * t,
+                          b1 = base + 2 * t + 1;
       if (a.x() > 1e-9) m.triangles.push_back({a0, a1, b1});
       if (b.x() > 1e-9) m.triangles.push_back({a0, b1, b0});
     }
@@ -70,8 +73,9 @@ std::string writeProp(const std::string& path, const std::string& name, std::vec
   scene.meshes = std::move(meshes);
   const auto [lo, hi] = bounds(scene.meshes);
   report += name + ".glb: " + std::to_string(tris) + " triangles, size " +
-            std::to_string(hi.x() - lo.x()).substr(0, 5) + " x " + std::to_string(hi.y() - lo.y()).substr(0, 5) +
-            " x " + std::to_string(hi.z() - lo.z()).substr(0, 5) + " m\n";
+            std::to_string(hi.x() - lo.x()).substr(0, 5) + " x " +
+            std::to_string(hi.y() - lo.y()).substr(0, 5) + " x " +
+            std::to_string(hi.z() - lo.z()).substr(0, 5) + " m\n";
   return writeGlb(scene, path);
 }
 
@@ -81,7 +85,8 @@ std::vector<Vector2d> lensOutline(double a, double b, int n) {
   for (int i = 0; i < n; ++i) {
     const double t = 2 * kPi * i / n, c = std::cos(t), s = std::sin(t);
     const double e = 2.0 / 2.6;
-    out.emplace_back(a * std::copysign(std::pow(std::abs(c), e), c), b * std::copysign(std::pow(std::abs(s), e), s));
+    out.emplace_back(a * std::copysign(std::pow(std::abs(c), e), c),
+                     b * std::copysign(std::pow(std::abs(s), e), s));
   }
   return out;
 }
@@ -98,7 +103,8 @@ GlassesGeometry glassesBeforeShift() {
     g.rims.push_back(rim);
     // Temple: from the hinge at the outer top of the rim, back, then down to the table.
     std::vector<Vector3d> temple;
-    const double y0 = side * (kLensCentreY + kLensHalfW + 0.002), y1 = side * (kLensCentreY + kLensHalfW + 0.029);
+    const double y0 = side * (kLensCentreY + kLensHalfW + 0.002),
+                 y1 = side * (kLensCentreY + kLensHalfW + 0.029);
     const double zt = zc + 0.011;
     for (int i = 0; i <= 10; ++i) {
       const double t = i / 10.0;
@@ -161,17 +167,20 @@ std::string generateProps(const std::string& dir, std::string& report) {
   {
     std::vector<Mesh> m;
     const double t = 0.04;
-    m.push_back(transformed(makeBox({kTableHalfX, kTableHalfY, t / 2}, "wood"), at({0, 0, kTableHeight - t / 2})));
+    m.push_back(transformed(makeBox({kTableHalfX, kTableHalfY, t / 2}, "wood"),
+                            at({0, 0, kTableHeight - t / 2})));
     Mesh legs;
     legs.material = "metal";
     for (double sx : {1.0, -1.0})
       for (double sy : {1.0, -1.0}) {
         const double h = kTableHeight - t;
-        append(legs, transformed(makeBox({0.025, 0.025, h / 2}, "metal"),
-                                 at({sx * (kTableHalfX - 0.06), sy * (kTableHalfY - 0.06), h / 2})));
+        append(legs,
+               transformed(makeBox({0.025, 0.025, h / 2}, "metal"),
+                           at({sx * (kTableHalfX - 0.06), sy * (kTableHalfY - 0.06), h / 2})));
       }
     m.push_back(legs);
-    if (auto e = writeProp(props + "table.glb", "table", m, {wood, metal}, report); !e.empty()) return e;
+    if (auto e = writeProp(props + "table.glb", "table", m, {wood, metal}, report); !e.empty())
+      return e;
   }
 
   // Glasses: wire rims, bridge, temples, hinges and two clear lenses.
@@ -183,7 +192,8 @@ std::string generateProps(const std::string& dir, std::string& report) {
     for (const auto& t : g.temples) append(frame, makeTube(t, g.wire_radius_m, 8, false, "frame"));
     append(frame, makeTube(g.bridge, g.wire_radius_m, 8, false, "frame"));
     for (const auto& t : g.temples)
-      append(frame, transformed(makeBox({0.004, 0.003, 0.0025}, "frame"), at(t.front() + Vector3d(0.001, 0, 0))));
+      append(frame, transformed(makeBox({0.004, 0.003, 0.0025}, "frame"),
+                                at(t.front() + Vector3d(0.001, 0, 0))));
     Mesh lenses;
     lenses.material = "lens";
     Eigen::Matrix3d r;  // outline (u, v) -> (y, z); extrusion -> x
@@ -192,13 +202,15 @@ std::string generateProps(const std::string& dir, std::string& report) {
       Vector3d c = Vector3d::Zero();
       for (const auto& p : rim) c += p;
       c /= static_cast<double>(rim.size());
-      append(lenses, transformed(makePrism(lensOutline(kLensHalfW - 0.0005, kLensHalfH - 0.0005, 48), -0.0008,
-                                           0.0008, "lens"),
-                                 at(c, r)));
+      append(lenses,
+             transformed(makePrism(lensOutline(kLensHalfW - 0.0005, kLensHalfH - 0.0005, 48),
+                                   -0.0008, 0.0008, "lens"),
+                         at(c, r)));
     }
     const Material frame_mat{"frame", {0.05, 0.05, 0.06, 1}, 0.3, 0.3};
     const Material lens_mat{"lens", {0.75, 0.85, 0.95, 0.3}, 0.0, 0.05};
-    if (auto e = writeProp(props + "glasses.glb", "glasses", {frame, lenses}, {frame_mat, lens_mat}, report);
+    if (auto e = writeProp(props + "glasses.glb", "glasses", {frame, lenses}, {frame_mat, lens_mat},
+                           report);
         !e.empty())
       return e;
   }
@@ -231,7 +243,7 @@ std::string generateProps(const std::string& dir, std::string& report) {
     const Material ls{"light_square", {0.85, 0.75, 0.55, 1}, 0.0, 0.5};
     const Material ds{"dark_square", {0.25, 0.13, 0.06, 1}, 0.0, 0.5};
     if (auto e = writeProp(props + "chess_box.glb", "chess_box", {body, light, dark, handles},
-                             {wood, ls, ds, metal}, report);
+                           {wood, ls, ds, metal}, report);
         !e.empty())
       return e;
   }
@@ -247,20 +259,27 @@ std::string generateProps(const std::string& dir, std::string& report) {
                             at({-kBarLength / 2, 0, kBarRadius}, zToX()));
     const Material rm{"grip_red", {0.75, 0.08, 0.06, 1}, 0.0, 0.6};
     const Material bm{"grip_blue", {0.08, 0.2, 0.75, 1}, 0.0, 0.6};
-    if (auto e = writeProp(props + "bar.glb", "bar", {rod, red, blue}, {metal, rm, bm}, report); !e.empty()) return e;
+    if (auto e = writeProp(props + "bar.glb", "bar", {rod, red, blue}, {metal, rm, bm}, report);
+        !e.empty())
+      return e;
   }
 
   // Mug: a lathed cup with a half-ring handle on +X.
   {
     const double w = 0.004, b = 0.006;
-    Mesh cup = makeLathe({{0, 0}, {kMugRadius, 0}, {kMugRadius, kMugHeight}, {kMugRadius - w, kMugHeight},
-                          {kMugRadius - w, b}, {0, b}},
+    Mesh cup = makeLathe({{0, 0},
+                          {kMugRadius, 0},
+                          {kMugRadius, kMugHeight},
+                          {kMugRadius - w, kMugHeight},
+                          {kMugRadius - w, b},
+                          {0, b}},
                          40, "ceramic");
     std::vector<Vector3d> arc;
     const Vector3d c(kMugRadius - 0.002, 0, kMugHeight / 2);
     for (int i = 0; i <= 16; ++i) {
       const double a = -kPi / 2 + kPi * i / 16.0;
-      arc.push_back(c + Vector3d(kMugHandleRadius * std::cos(a), 0, kMugHandleRadius * std::sin(a)));
+      arc.push_back(c +
+                    Vector3d(kMugHandleRadius * std::cos(a), 0, kMugHandleRadius * std::sin(a)));
     }
     append(cup, makeTube(arc, kMugHandleTube, 10, false, "ceramic"));
     // Shift so the bounding box is centred in X (the handle makes it asymmetric).
@@ -281,18 +300,22 @@ std::string generateProps(const std::string& dir, std::string& report) {
     for (int i = 0; i < 5; ++i) {
       const double a = 2 * kPi * i / 5 + kPi / 5;
       const Eigen::Matrix3d r = Eigen::AngleAxisd(a, Vector3d::UnitZ()).toRotationMatrix();
-      append(base, transformed(makeBox({0.15, 0.02, 0.015}, "plastic"), at(r * Vector3d(0.16, 0, 0.075), r)));
-      append(base, transformed(makeSphere(0.028, 12, 8, "plastic"), at(r * Vector3d(0.30, 0, 0.028))));
+      append(base, transformed(makeBox({0.15, 0.02, 0.015}, "plastic"),
+                               at(r * Vector3d(0.16, 0, 0.075), r)));
+      append(base,
+             transformed(makeSphere(0.028, 12, 8, "plastic"), at(r * Vector3d(0.30, 0, 0.028))));
     }
     Mesh column = transformed(makeCylinder(0.03, 0.20, 20, "metal"), at({0, 0, 0.06}));
     Mesh seat_column = transformed(makeCylinder(0.022, 0.16, 20, "metal"), at({0, 0, 0.24}));
-    Mesh seat = transformed(makeBox({0.23, 0.23, 0.03}, "fabric"), at({-0.02, 0, kSeatHeight - 0.03}));
+    Mesh seat =
+        transformed(makeBox({0.23, 0.23, 0.03}, "fabric"), at({-0.02, 0, kSeatHeight - 0.03}));
     append(seat, transformed(makeBox({0.02, 0.20, 0.18}, "fabric"), at({-0.215, 0, 0.80})));
     Mesh back_post = transformed(makeBox({0.012, 0.03, 0.18}, "metal"), at({-0.24, 0, 0.58}));
     append(back_post, transformed(makeBox({0.10, 0.03, 0.012}, "metal"), at({-0.15, 0, 0.41})));
     append(seat_column, back_post);
     scene.meshes = {base, column, seat, seat_column};
-    scene.nodes.push_back({"swivel_chair", -1, Vector3d::Zero(), Eigen::Quaterniond::Identity(), {}});
+    scene.nodes.push_back(
+        {"swivel_chair", -1, Vector3d::Zero(), Eigen::Quaterniond::Identity(), {}});
     scene.nodes.push_back({"base", 0, Vector3d::Zero(), Eigen::Quaterniond::Identity(), {0, 1}});
     scene.nodes.push_back({"swivel", 0, Vector3d::Zero(), Eigen::Quaterniond::Identity(), {2, 3}});
     std::size_t tris = 0;

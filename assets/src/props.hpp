@@ -26,7 +26,8 @@ GlassesGeometry glassesGeometry();
 inline const Eigen::Vector3d kChessBoxHalf(0.225, 0.15, 0.045);
 // Chess box handles: a U of tube on each end face (+X and -X) at mid height; the grip bar
 // runs along Y at kChessHandleOut beyond the face, kChessHandleHalfWidth either side.
-inline constexpr double kChessHandleOut = 0.03, kChessHandleHalfWidth = 0.04, kChessHandleTube = 0.006;
+inline constexpr double kChessHandleOut = 0.03, kChessHandleHalfWidth = 0.04,
+                        kChessHandleTube = 0.006;
 // The long bar: along X, length and radius; grips of kBarGripLength at both ends.
 inline constexpr double kBarLength = 0.80, kBarRadius = 0.015, kBarGripLength = 0.08;
 // The mug: body radius/height, the handle (a half ring on +X) centre-line radius and tube radius.

@@ -13,10 +13,10 @@ namespace intent::assets {
 // origin on the axis kToolDepth beyond the palm face; finger i sits at angle 120 i deg about Z
 // from +X, and closes towards the axis as its joint angle grows).
 struct GripperGeometry {
-  double palm_radius = 0.045;     // finger pivots lie on this circle, in the palm face
-  double finger_length = 0.075;   // pivot to fingertip centre
-  double finger_radius = 0.008;   // half thickness of a finger
-  double tool_depth = 0.065;      // palm face to tool-frame origin
+  double palm_radius = 0.045;            // finger pivots lie on this circle, in the palm face
+  double finger_length = 0.075;          // pivot to fingertip centre
+  double finger_radius = 0.008;          // half thickness of a finger
+  double tool_depth = 0.065;             // palm face to tool-frame origin
   double min_rad = -0.6, max_rad = 1.2;  // finger joint limits
 };
 // The gripper's dimensions.

@@ -1,7 +1,7 @@
 #include "assets/src/scene_writer.hpp"
 
-#include <assimp/Exporter.hpp>
 #include <assimp/scene.h>
+#include <assimp/Exporter.hpp>
 
 #include <cstdint>
 #include <cstring>
@@ -77,8 +77,10 @@ std::string zeroUnreferencedBytes(const std::filesystem::path& path) {
   const std::string list = json.substr(views, json.find(']', views) - views);
   std::vector<bool> used(bytes.size() - bin_start, false);
   const std::regex view_re("\\{[^}]*\\}");
-  const std::regex offset_re("\"byteOffset\"\\s*:\\s*([0-9]+)"), length_re("\"byteLength\"\\s*:\\s*([0-9]+)");
-  for (auto it = std::sregex_iterator(list.begin(), list.end(), view_re); it != std::sregex_iterator(); ++it) {
+  const std::regex offset_re("\"byteOffset\"\\s*:\\s*([0-9]+)"),
+      length_re("\"byteLength\"\\s*:\\s*([0-9]+)");
+  for (auto it = std::sregex_iterator(list.begin(), list.end(), view_re);
+       it != std::sregex_iterator(); ++it) {
     const std::string v = it->str();
     std::smatch m;
     std::size_t offset = 0, length = 0;
@@ -130,7 +132,8 @@ std::string writeGlb(const SceneSpec& spec, const std::filesystem::path& path) {
                           static_cast<float>(m.base_color[2]), static_cast<float>(m.base_color[3]));
     mat->AddProperty(&color, 1, AI_MATKEY_BASE_COLOR);
     mat->AddProperty(&color, 1, AI_MATKEY_COLOR_DIFFUSE);
-    const float metallic = static_cast<float>(m.metallic), roughness = static_cast<float>(m.roughness);
+    const float metallic = static_cast<float>(m.metallic),
+                roughness = static_cast<float>(m.roughness);
     mat->AddProperty(&metallic, 1, AI_MATKEY_METALLIC_FACTOR);
     mat->AddProperty(&roughness, 1, AI_MATKEY_ROUGHNESS_FACTOR);
     if (m.base_color[3] < 1.0) {
@@ -170,7 +173,8 @@ std::string writeGlb(const SceneSpec& spec, const std::filesystem::path& path) {
     for (const auto& [joint, weights] : per_joint) {
       auto* bone = new aiBone();
       bone->mName = aiString(spec.nodes[static_cast<std::size_t>(joint)].name);
-      const Eigen::Isometry3d bind = to_y_up * world[static_cast<std::size_t>(joint)] * to_y_up.inverse();
+      const Eigen::Isometry3d bind =
+          to_y_up * world[static_cast<std::size_t>(joint)] * to_y_up.inverse();
       bone->mOffsetMatrix = toAi(bind.inverse());
       bone->mNumWeights = static_cast<unsigned>(weights.size());
       bone->mWeights = new aiVertexWeight[bone->mNumWeights];
@@ -191,7 +195,8 @@ std::string writeGlb(const SceneSpec& spec, const std::filesystem::path& path) {
     nodes[i]->mNumMeshes = static_cast<unsigned>(n.meshes.size());
     if (!n.meshes.empty()) {
       nodes[i]->mMeshes = new unsigned[n.meshes.size()];
-      for (std::size_t k = 0; k < n.meshes.size(); ++k) nodes[i]->mMeshes[k] = static_cast<unsigned>(n.meshes[k]);
+      for (std::size_t k = 0; k < n.meshes.size(); ++k)
+        nodes[i]->mMeshes[k] = static_cast<unsigned>(n.meshes[k]);
     }
   }
   std::vector<std::vector<aiNode*>> children(spec.nodes.size());

@@ -16,15 +16,15 @@ namespace intent::assets {
 
 // A metallic-roughness material (glTF 2.0 PBR).
 struct Material {
-  std::string name;                                       // referenced by Mesh::material
-  Eigen::Vector4d base_color{0.8, 0.8, 0.8, 1.0};         // linear RGBA; alpha < 1 blends
-  double metallic = 0.0;                                  // 0 dielectric .. 1 metal
-  double roughness = 0.6;                                 // 0 mirror .. 1 matte
+  std::string name;                                // referenced by Mesh::material
+  Eigen::Vector4d base_color{0.8, 0.8, 0.8, 1.0};  // linear RGBA; alpha < 1 blends
+  double metallic = 0.0;                           // 0 dielectric .. 1 metal
+  double roughness = 0.6;                          // 0 mirror .. 1 matte
 };
 
 // Up to four (joint, weight) influences per vertex; weights sum to 1.
 struct VertexWeights {
-  std::array<int, 4> joint{0, 0, 0, 0};                   // index into SceneSpec::nodes
+  std::array<int, 4> joint{0, 0, 0, 0};  // index into SceneSpec::nodes
   std::array<double, 4> weight{0, 0, 0, 0};
 };
 
@@ -34,7 +34,7 @@ struct NodeSpec {
   int parent = -1;                                        // index into SceneSpec::nodes; -1 root
   Eigen::Vector3d translation = Eigen::Vector3d::Zero();  // parent-from-node, Z-up metres
   Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();  // parent-from-node, Z-up
-  std::vector<int> meshes;                                // indices into SceneSpec::meshes
+  std::vector<int> meshes;                                       // indices into SceneSpec::meshes
 };
 
 // A whole scene to write: nodes (node 0 must be the single root), meshes, materials, and
@@ -42,7 +42,7 @@ struct NodeSpec {
 struct SceneSpec {
   std::vector<NodeSpec> nodes;
   std::vector<Mesh> meshes;
-  std::vector<std::vector<VertexWeights>> skins;          // parallel to meshes, or empty
+  std::vector<std::vector<VertexWeights>> skins;  // parallel to meshes, or empty
   std::vector<Material> materials;
 };
 

@@ -25,7 +25,8 @@ Vector3d gradient(const DistanceField& f, const Vector3d& p) {
 
 Mesh polygonise(const DistanceField& field, const GridSpec& grid) {
   const double h = grid.spacing_m;
-  const Eigen::Vector3i n = (((grid.max_corner - grid.min_corner) / h).array().ceil().cast<int>() + 1);
+  const Eigen::Vector3i n =
+      (((grid.max_corner - grid.min_corner) / h).array().ceil().cast<int>() + 1);
   const auto index = [&](int i, int j, int k) {
     return (static_cast<std::size_t>(k) * n.y() + j) * n.x() + i;
   };
