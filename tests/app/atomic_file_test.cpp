@@ -2,7 +2,10 @@
 #include "app/atomic_file.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
+
+#include <csignal>
 
 #include <fstream>
 #include <sstream>
@@ -80,6 +83,29 @@ TEST_F(AtomicFileTest, ConcurrentWritersToDifferentFiles) {
   for (auto& thread : threads) thread.join();
   EXPECT_EQ(entries(), 100u);
   EXPECT_EQ(read(folder_ / "f307"), "7");
+}
+
+TEST_F(AtomicFileTest, AnInterruptedWriteLeavesNoFileBehind) {
+  // A child starts a large write on a thread and interrupts itself (SIGINT) as soon as the
+  // temporary appears: the handler must remove it, and the target must never appear.
+  const fs::path folder = folder_;
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    removeTemporariesOnInterrupt();
+    std::thread writer(
+        [&] { writeFileAtomically(folder / "big.bin", std::string(64 << 20, 'x')); });
+    while (fs::is_empty(folder)) std::this_thread::yield();
+    if (fs::exists(folder / "big.bin")) _exit(0);  // the write won the race: inconclusive
+    std::raise(SIGINT);
+    _exit(1);  // not reached: the handler ends the process with SIGINT
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) GTEST_SKIP() << "the write finished first";
+  ASSERT_TRUE(WIFSIGNALED(status));
+  EXPECT_EQ(WTERMSIG(status), SIGINT);
+  EXPECT_EQ(entries(), 0u) << "a temporary or a partial target was left behind";
 }
 
 }  // namespace
