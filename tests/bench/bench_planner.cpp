@@ -102,6 +102,7 @@ int main(int argc, char** argv) {
   int seeds = 20;
   double time_limit = 1.0;
   std::string only;
+  double slot_m = 0.10;
   RppSettings rpp_settings;
   for (int i = 1; i + 1 < argc; ++i) {
     if (!std::strcmp(argv[i], "--seeds"))
@@ -110,6 +111,8 @@ int main(int argc, char** argv) {
       time_limit = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--only"))
       only = argv[++i];
+    else if (!std::strcmp(argv[i], "--slot"))
+      slot_m = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--rpp-escapes"))
       rpp_settings.escape_attempts = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--rpp-walk"))
@@ -117,12 +120,13 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--rpp-backtracks"))
       rpp_settings.backtrack_limit = std::atoi(argv[++i]);
   }
-  ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+  ompl::msg::setLogLevel(std::getenv("BENCH_OMPL_LOG") ? ompl::msg::LOG_DEBUG
+                                                       : ompl::msg::LOG_NONE);
   const bool describe = argc > 1 && !std::strcmp(argv[argc - 1], "--describe");
 
   auto human = std::make_shared<fixtures::HumanTableScene>(fixtures::makeHumanTableScene());
   auto robot = std::make_shared<fixtures::RobotBoxScene>(fixtures::makeRobotBoxScene());
-  auto slot = std::make_shared<fixtures::SlotScene>(fixtures::makeSlotScene());
+  auto slot = std::make_shared<fixtures::SlotScene>(fixtures::makeSlotScene(true, slot_m));
   auto rpp = std::make_shared<JointSpaceRpp>(rpp_settings);
   auto rrt = std::make_shared<RrtConnectPlanner>();
 

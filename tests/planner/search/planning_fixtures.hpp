@@ -217,3 +217,33 @@ inline SlotScene makeSlotScene(bool open_slot = true, double slot_m = 0.10) {
 }
 
 }  // namespace intent::planner::fixtures
+
+namespace intent::planner::fixtures {
+
+// Independent path check (does not use MotionValidator): samples every segment so that no joint
+// or rotation-vector coordinate moves more than 0.1 deg and no position coordinate more than
+// 1 mm between samples, and checks bounds and collisions at each sample. Returns the index of the
+// first bad segment, or -1.
+inline int firstInvalidSegment(const ConfigurationSpace& space,
+                               const std::vector<Eigen::VectorXd>& path) {
+  CollisionContext context(space.world());
+  const bool object = dynamic_cast<const ObjectPoseSpace*>(&space) != nullptr;
+  const double angle_step = 0.1 * std::numbers::pi / 180.0, position_step = 0.001;
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    const Eigen::VectorXd delta = path[i + 1] - path[i];
+    double samples = 1.0;
+    for (int k = 0; k < delta.size(); ++k) {
+      const double step = object && k < 3 ? position_step : angle_step;
+      samples = std::max(samples, std::ceil(std::abs(delta[k]) / step));
+    }
+    for (int s = 0; s <= static_cast<int>(samples); ++s) {
+      const Eigen::VectorXd q = path[i] + (s / samples) * delta;
+      if (!space.withinBounds(q) || context.inCollision(space.worldState(q))) {
+        return static_cast<int>(i);
+      }
+    }
+  }
+  return -1;
+}
+
+}  // namespace intent::planner::fixtures
