@@ -259,6 +259,7 @@ class Compiler {
   // --- scene --------------------------------------------------------------------------------
   std::vector<Entry> readCollection(const YAML::Node& node, const std::string& key) const;
   void registerNames(const std::vector<Entry>& entries, NameKind kind);
+  void checkEntryName(const Fields& fields, const Entry& entry) const;
   void compileProp(const Entry& entry);
   void compileActor(const Entry& entry);
   void compileObject(const Entry& entry);
@@ -513,9 +514,18 @@ void Compiler::registerNames(const std::vector<Entry>& entries, NameKind kind) {
   }
 }
 
+// In the map form (`props: {table: {...}}`) a `name` key inside the entry must agree.
+void Compiler::checkEntryName(const Fields& fields, const Entry& entry) const {
+  if (!fields.has("name")) return;
+  const YAML::Node name = fields.get("name");
+  if (!name.IsScalar() || name.Scalar() != entry.name)
+    fail(name, "this entry is named '" + entry.name + "' by its key; a 'name' inside must match");
+}
+
 void Compiler::compileProp(const Entry& entry) {
   const std::string what = "prop '" + entry.name + "'";
   const Fields f(*this, entry.body, what, {"name", "asset", "position", "rpy", "yaw", "top"});
+  checkEntryName(f, entry);
   PropSpec prop;
   prop.name = entry.name;
   prop.where = locate(entry.body);
@@ -534,6 +544,7 @@ void Compiler::compileActor(const Entry& entry) {
   const Fields f(
       *this, entry.body, what,
       {"name", "asset", "urdf", "position", "rpy", "yaw", "seat", "arms", "rest", "bones"});
+  checkEntryName(f, entry);
   ActorSpec actor;
   actor.name = entry.name;
   actor.where = locate(entry.body);
@@ -619,6 +630,7 @@ void Compiler::compileObject(const Entry& entry) {
   const std::string what = "object '" + entry.name + "'";
   const Fields f(*this, entry.body, what,
                  {"name", "asset", "grasps", "on", "position", "rpy", "yaw"});
+  checkEntryName(f, entry);
   ObjectSpec object;
   object.name = entry.name;
   object.where = locate(entry.body);
@@ -664,6 +676,7 @@ void Compiler::compileSite(const Entry& entry) {
   const std::string what = "site '" + entry.name + "'";
   const Fields f(*this, entry.body, what,
                  {"name", "actor", "bone", "prop", "offset", "position", "rpy", "yaw"});
+  checkEntryName(f, entry);
   SiteSpec site;
   site.name = entry.name;
   site.where = locate(entry.body);
