@@ -14,7 +14,7 @@ namespace intent::planner {
 // Parameters of shortcut smoothing.
 struct PathSmootherSettings {
   int random_shortcuts = 100;  // attempts to join two random points of the path
-  double time_limit_s = 0.2;   // stop early after this long (0: no limit)
+  double time_limit_s = 0.0;   // stop early after this long (0: none; a limit costs determinism)
 };
 
 // Shortens paths by (1) greedily jumping from each waypoint to the farthest later waypoint it can
