@@ -285,21 +285,4 @@ std::optional<double> modelTopHeight(const fs::path& file) {
   }
 }
 
-std::vector<std::string> urdfLinkNames(const fs::path& file) {
-  std::string xml;
-  if (!readAll(file, xml)) return {};
-  silenceUrdfdom();
-  urdf::ModelInterfaceSharedPtr model;
-  try {
-    model = urdf::parseURDF(xml);
-  } catch (const std::exception&) {
-    return {};
-  }
-  std::vector<std::string> names;
-  if (model)
-    for (const auto& entry : model->links_) names.push_back(entry.first);
-  std::sort(names.begin(), names.end());
-  return names;
-}
-
 }  // namespace intent::app

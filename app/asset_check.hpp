@@ -34,7 +34,4 @@ std::vector<std::string> modelSkeletonNodeNames(const std::filesystem::path& fil
 // The model file extensions accepted (lower case, with the dot).
 const std::vector<std::string>& supportedModelExtensions();
 
-// The link names of a URDF that validateAssetFile accepted (empty if it cannot be parsed).
-std::vector<std::string> urdfLinkNames(const std::filesystem::path& file);
-
 }  // namespace intent::app

@@ -15,6 +15,7 @@
 
 #include "app/asset_check.hpp"
 #include "app/did_you_mean.hpp"
+#include "app/urdf.hpp"
 
 namespace intent::app {
 
@@ -558,7 +559,11 @@ void Compiler::compileActor(const Entry& entry) {
     skeleton_nodes_[entry.name] = modelSkeletonNodeNames(actor.asset);
   } else {
     actor.urdf = readFile(f.get("urdf"), "urdf of " + what, AssetKind::kUrdf);
-    urdf_links_[entry.name] = urdfLinkNames(actor.urdf);
+    // The URDF reader the planner's robot comes from (app/urdf.hpp) must accept it too; its
+    // errors point into the URDF file itself.
+    const UrdfRobot robot =
+        parseUrdfFile((folder_ / f.get("urdf").Scalar()).lexically_normal().string());
+    for (const UrdfLink& link : robot.links) urdf_links_[entry.name].push_back(link.name);
   }
   actor.world_from_base = readPlacement(f, "position");
 

@@ -64,11 +64,5 @@ TEST(AssetCheck, RejectsUnsupportedFormats) {
   EXPECT_EQ(problemWith("grasps.yaml").rfind("its format '.yaml' is not supported", 0), 0u);
 }
 
-TEST(AssetCheck, ListsUrdfLinks) {
-  EXPECT_EQ(urdfLinkNames(kFiles / "arm.urdf"),
-            (std::vector<std::string>{"base", "tool", "upper"}));
-  EXPECT_TRUE(urdfLinkNames(kFiles / "bad.urdf").empty());
-}
-
 }  // namespace
 }  // namespace intent::app

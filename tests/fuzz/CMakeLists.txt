@@ -31,7 +31,12 @@ add_executable(task_script_fuzz
   ${INTENT_ROOT}/app/task_script.cpp
   ${INTENT_ROOT}/app/asset_check.cpp
   ${INTENT_ROOT}/app/did_you_mean.cpp
-  ${INTENT_ROOT}/app/diagnostic.cpp)
+  ${INTENT_ROOT}/app/diagnostic.cpp
+  # The URDF reader (robots are validated by it) and the planner tree it can build.
+  ${INTENT_ROOT}/app/urdf.cpp
+  ${INTENT_ROOT}/planner/kinematics/kinematic_tree.cpp
+  ${INTENT_ROOT}/planner/common/random.cpp
+  ${INTENT_ROOT}/planner/common/status.cpp)
 target_compile_definitions(task_script_fuzz PRIVATE INTENT_TEST_DIR="${INTENT_ROOT}/tests")
 target_link_options(task_script_fuzz PRIVATE -fsanitize=fuzzer)
 target_link_libraries(task_script_fuzz PRIVATE intent_engine yaml-cpp PkgConfig::URDFDOM)
