@@ -10,6 +10,7 @@
 #include <functional>
 #include <memory>
 
+#include "planner/search/default_planners.hpp"
 #include "planner/search/object_rpp_planner.hpp"
 #include "planner/search/path_smoother.hpp"
 #include "planner/search/rpp_planner.hpp"
@@ -201,6 +202,19 @@ TEST_F(PlannerConformance, RppAcceptHookIsConsultedBeforeEveryInsertedConfigurat
   };
   const PlannerResult blocked = rpp.solve(c.problem(1), {.time_limit_s = 2.0}, never);
   EXPECT_FALSE(blocked.status.ok());
+}
+
+TEST_F(PlannerConformance, DefaultPlannersSolveTheirProblems) {
+  const Case transit = humanTable();
+  const auto transit_planner = makeTransitPlanner();
+  EXPECT_EQ(transit_planner->name(), "rrt_connect");
+  expectValidSolution(transit, transit_planner->solve(transit.problem(5), {.time_limit_s = 5.0}),
+                      transit_planner->name());
+  const Case object = objectSlot(true, 0.10);
+  const auto object_planner =
+      makeObjectPathPlanner(static_cast<const ObjectPoseSpace&>(*object.space));
+  expectValidSolution(object, object_planner->solve(object.problem(5), {.time_limit_s = 5.0}),
+                      object_planner->name());
 }
 
 }  // namespace
