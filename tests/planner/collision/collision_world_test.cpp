@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <thread>
 
 #include "planner/collision/arm_joint_space.hpp"
 #include "planner/collision/collision_context.hpp"
@@ -140,6 +141,37 @@ TEST(ArmJointSpace, DisplacementBoundCoversEveryVertexMotion) {
       }
     }
   }
+}
+
+// One const world, one context per thread: both threads see the same answers as a serial run.
+TEST(CollisionContext, ContextsPerThreadShareOneWorld) {
+  const auto scene = makeHumanTableScene();
+  const KinematicTree& tree = scene.arm->tree();
+  std::vector<Eigen::VectorXd> samples;
+  Random rng(5);
+  for (int i = 0; i < 400; ++i) samples.push_back(tree.randomConfiguration(rng));
+  std::vector<char> serial(samples.size()), results[2];
+  {
+    CollisionContext context(*scene.world);
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      serial[i] = context.inCollision(scene.state(samples[i]));
+    }
+  }
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 2; ++t) {
+    threads.emplace_back([&, t] {
+      CollisionContext context(*scene.world);
+      results[t].resize(samples.size());
+      for (std::size_t i = 0; i < samples.size(); ++i) {
+        results[t][i] = context.inCollision(scene.state(samples[i]));
+      }
+    });
+  }
+  for (auto& thread : threads) thread.join();
+  EXPECT_EQ(results[0], serial);
+  EXPECT_EQ(results[1], serial);
+  EXPECT_GT(std::count(serial.begin(), serial.end(), 1), 0);
+  EXPECT_GT(std::count(serial.begin(), serial.end(), 0), 0);
 }
 
 TEST(TriangleMesh, BoxAndCapsuleAreClosed) {
