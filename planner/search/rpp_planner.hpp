@@ -6,6 +6,9 @@
 // with escapes from local minima: random walks of up to T_max steps followed by a new descent,
 // kept when they reach a lower minimum; after K failed escapes it backtracks to a random earlier
 // point of the path. The paper stops after three backtracks and reports failure.
+// Lattice edges are validated lazily, when a path piece is kept (discarded escapes never pay for
+// their edges); a failed edge is blocked and the path cut before it, so every returned segment
+// has passed the problem's MotionValidator.
 //
 // JointSpaceRpp is the transit planner of the paper: potential = sum of the angular distances of
 // the joints to the goal, joints discretised at 0.05 rad (§6).
