@@ -78,8 +78,7 @@ TEST(Urdf, ShippedArm6HasAClosedFormIk) {
   planner::Random rng(6);
   for (int i = 0; i < 200; ++i) {
     Eigen::VectorXd q0(6);
-    for (int j = 0; j < 6; ++j)
-      q0[j] = rng.uniform(chain.lowerLimits()[j], chain.upperLimits()[j]);
+    for (int j = 0; j < 6; ++j) q0[j] = rng.uniform(chain.lowerLimits()[j], chain.upperLimits()[j]);
     planner::SixRSolutions solutions;
     ik.solveAll(chain.tipPose(q0), planner::Vector6d(q0), solutions);
     ASSERT_GE(solutions.count, 1);
