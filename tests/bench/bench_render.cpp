@@ -3,7 +3,8 @@
 //                   on the FrameWriter's worker), with the per-stage medians;
 //   case "encode":  one 1280x720 frame encoded by libspng (fast and small) and by
 //                   stb_image_write (the peer), same pixels, same run.
-// Usage: bench_render [--frames N] [--size WxH] [--msaa N]
+// Usage: bench_render [--frames N] [--size WxH] [--msaa N] [--shadow-map N] [--no-ground]
+// (the last three exist to split the cost by pass)
 
 #include <stb/stb_image_write.h>
 
@@ -87,14 +88,17 @@ ReferenceScene buildScene(Renderer& renderer) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  int frames = 48, width = 1280, height = 720, msaa = 4;
+  int frames = 48, width = 1280, height = 720, msaa = 4, shadow_map = 2048;
+  bool ground = true;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--frames" && i + 1 < argc) frames = std::atoi(argv[++i]);
     else if (arg == "--size" && i + 1 < argc) std::sscanf(argv[++i], "%dx%d", &width, &height);
     else if (arg == "--msaa" && i + 1 < argc) msaa = std::atoi(argv[++i]);
+    else if (arg == "--shadow-map" && i + 1 < argc) shadow_map = std::atoi(argv[++i]);
+    else if (arg == "--no-ground") ground = false;
     else {
-      std::fprintf(stderr, "usage: bench_render [--frames N] [--size WxH] [--msaa N]\n");
+      std::fprintf(stderr, "usage: bench_render [--frames N] [--size WxH] [--msaa N] [--shadow-map N] [--no-ground]\n");
       return 2;
     }
   }
@@ -102,6 +106,8 @@ int main(int argc, char** argv) {
   settings.width = width;
   settings.height = height;
   settings.msaa_samples = msaa;
+  settings.shadow_map_size = shadow_map;
+  settings.ground = ground;
   Renderer renderer(settings);
   ReferenceScene ref = buildScene(renderer);
   Camera camera;
@@ -133,9 +139,9 @@ int main(int argc, char** argv) {
     const double cpu = cpuSeconds() - cpu_start;
     std::printf(
         "{\"bench\":\"render\",\"case\":\"frame\",\"renderer\":\"%s\",\"width\":%d,\"height\":%d,"
-        "\"triangles\":%zu,\"frames\":%d,\"fps\":%.2f,\"draw_ms_median\":%.2f,\"readback_ms_median\":%.2f,"
+        "\"msaa\":%d,\"shadow_map\":%d,\"ground\":%s,\"triangles\":%zu,\"frames\":%d,\"fps\":%.2f,\"draw_ms_median\":%.2f,\"readback_ms_median\":%.2f,"
         "\"encode_ms_mean\":%.2f,\"cpu_ms_per_frame\":%.2f}\n",
-        renderer.description().c_str(), width, height, ref.triangles, frames, frames / total, 1e3 * median(draw),
+        renderer.description().c_str(), width, height, msaa, shadow_map, ground ? "true" : "false", ref.triangles, frames, frames / total, 1e3 * median(draw),
         1e3 * median(readback), 1e3 * writer.busySeconds() / frames, 1e3 * cpu / frames);
   }
 
