@@ -5,7 +5,9 @@
 #include <map>
 #include <system_error>
 
+#include "app/urdf.hpp"
 #include "engine/assets/model.hpp"
+#include "engine/assets/primitives.hpp"
 #include "engine/media/frame_writer.hpp"
 #include "engine/render/renderer.hpp"
 
@@ -28,6 +30,49 @@ struct Placed {
   Eigen::Affine3f world_from_model;
 };
 
+// A URDF visual shape as a model in its link's frame (meshes from file, primitives built).
+engine::Model visualModel(const UrdfGeometry& geometry, const ActorSpec& actor) {
+  const Eigen::Vector3f size = geometry.size.cast<float>();
+  switch (geometry.kind) {
+    case UrdfGeometry::Kind::kMesh: {
+      engine::Model model = loadOrReport(geometry.mesh_path, actor.where);
+      // The mesh's scale applies in the link frame, under the visual's origin.
+      model.nodes[0].rest = Eigen::Affine3f(Eigen::Scaling(Eigen::Vector3f(geometry.scale.cast<float>()))) * model.nodes[0].rest;
+      return model;
+    }
+    case UrdfGeometry::Kind::kBox:
+      return engine::makeModel({engine::makeBox(size)}, {{0.7f, 0.7f, 0.72f}}, "box");
+    case UrdfGeometry::Kind::kCylinder: {  // URDF cylinders are centred on the origin along z
+      engine::Mesh mesh = engine::makeCylinder(size.x(), size.y());
+      for (auto& p : mesh.positions) p.z() -= 0.5f * size.y();
+      return engine::makeModel({mesh}, {{0.7f, 0.7f, 0.72f}}, "cylinder");
+    }
+    case UrdfGeometry::Kind::kSphere:
+      return engine::makeModel({engine::makeSphere(size.x())}, {{0.7f, 0.7f, 0.72f}}, "sphere");
+  }
+  return {};
+}
+
+// Every visual of a URDF robot, placed by forward kinematics at its rest configuration:
+// the script's explicit joint values, else the zero configuration (the shipped arm's
+// "vertical" non-obstructive pose), clamped into the joint limits.
+void appendRobotLinks(const ActorSpec& actor, std::vector<Placed>& placed) {
+  const UrdfRobot robot = parseUrdfFile(actor.urdf.string());
+  const planner::KinematicTree tree = toKinematicTree(robot);
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(tree.dof());
+  if (static_cast<int>(actor.rest_joints_rad.size()) == tree.dof())
+    q = Eigen::Map<const Eigen::VectorXd>(actor.rest_joints_rad.data(), tree.dof());
+  q = tree.clampToLimits(q);
+  std::vector<Eigen::Isometry3d> world_from_link;
+  tree.forwardKinematics(q, world_from_link, actor.world_from_base);
+  for (const UrdfLink& link : robot.links) {
+    const int index = tree.findLink(link.name);
+    if (index < 0) continue;
+    for (const UrdfGeometry& visual : link.visuals)
+      placed.push_back({visualModel(visual, actor), toFloat(world_from_link[static_cast<size_t>(index)] * visual.origin)});
+  }
+}
+
 // Loads every model of the shot (props, humanoid actors, objects) before anything is
 // written. Objects placed on a surface whose height the script left open are lifted onto
 // the top of that prop's bounds.
@@ -44,9 +89,10 @@ std::vector<Placed> loadShotModels(const Shot& shot) {
     placed.push_back(std::move(p));
   }
   for (const ActorSpec& actor : shot.actors) {
-    // Robots (URDF) are drawn link by link once the URDF binding lands; humanoids in their
-    // asset's rest pose until a plan poses them.
+    // Humanoids stand in their asset's rest pose, robots in their rest configuration, until
+    // a plan poses them.
     if (!actor.asset.empty()) placed.push_back({loadOrReport(actor.asset, actor.where), toFloat(actor.world_from_base)});
+    if (!actor.urdf.empty()) appendRobotLinks(actor, placed);
   }
   for (const ObjectSpec& object : shot.objects) {
     Placed p{loadOrReport(object.asset, object.where), toFloat(object.world_from_object)};

@@ -77,6 +77,7 @@ inline engine::Image diffImage(const engine::Image& actual, const engine::Image&
   return out;
 }
 
+// tests/snapshot/goldens/<name>.png; `name` may name a sub-folder ("assets/robot_vertical").
 inline std::filesystem::path goldenPath(const std::string& name) {
   return std::filesystem::path(INTENT_TEST_DIR) / "snapshot" / "goldens" / (name + ".png");
 }
@@ -85,6 +86,7 @@ inline std::filesystem::path goldenPath(const std::string& name) {
 inline ::testing::AssertionResult matchesGolden(const engine::Image& actual, const std::string& name,
                                                 const Tolerance& tolerance = {}) {
   const auto golden = goldenPath(name);
+  const std::string file_name = golden.stem().string();
   if (const char* update = std::getenv("INTENT_UPDATE_GOLDENS"); update && std::string(update) == "1") {
     std::filesystem::create_directories(golden.parent_path());
     engine::writePng(golden, actual, engine::PngEffort::kSmall);
@@ -98,8 +100,8 @@ inline ::testing::AssertionResult matchesGolden(const engine::Image& actual, con
   if (passes(c, tolerance)) return ::testing::AssertionSuccess();
   const auto out_dir = std::filesystem::current_path() / "snapshot-failures";
   std::filesystem::create_directories(out_dir);
-  engine::writePng(out_dir / (name + ".actual.png"), actual);
-  if (c.same_size) engine::writePng(out_dir / (name + ".diff.png"), diffImage(actual, expected, tolerance.max_channel_difference));
+  engine::writePng(out_dir / (file_name + ".actual.png"), actual);
+  if (c.same_size) engine::writePng(out_dir / (file_name + ".diff.png"), diffImage(actual, expected, tolerance.max_channel_difference));
   auto failure = ::testing::AssertionFailure();
   if (!c.same_size)
     return failure << name << ": size " << actual.width << "x" << actual.height << " but the golden is "

@@ -3,10 +3,9 @@
 // the human seated with the arms held out (the non-obstructive rest), the human with elbows
 // at 90 deg and both hands pinching, the robot standing vertically, the props on the table,
 // and the first frame of every shipped task script (rendered by app::renderShot).
-// Goldens live in tests/app/assets/goldens/; regenerate after an intended change with
+// Goldens live in tests/snapshot/goldens/assets/; regenerate after an intended change with
 //   INTENT_UPDATE_GOLDENS=1 ctest --test-dir build -R AssetGolden
-// and look at every changed PNG before committing. Failures write <name>.actual.png and
-// <name>.diff.png to ./snapshot-failures/.
+// and look at every changed PNG before committing.
 #include <gtest/gtest.h>
 #include <urdf_parser/urdf_parser.h>
 #include <yaml-cpp/yaml.h>
@@ -27,35 +26,6 @@ using snapshot::compareImages;
 fs::path assetsDir() {
   return fs::path(INTENT_SOURCE_DIR) / "assets";
 }
-fs::path goldenFile(const std::string& name) {
-  return fs::path(INTENT_TEST_DIR) / "app" / "assets" / "goldens" / (name + ".png");
-}
-
-::testing::AssertionResult matchesAssetGolden(const engine::Image& actual,
-                                              const std::string& name) {
-  const fs::path golden = goldenFile(name);
-  if (const char* update = std::getenv("INTENT_UPDATE_GOLDENS");
-      update && std::string(update) == "1") {
-    fs::create_directories(golden.parent_path());
-    engine::writePng(golden, actual, engine::PngEffort::kSmall);
-    return ::testing::AssertionSuccess() << "updated " << golden;
-  }
-  if (!fs::exists(golden)) return ::testing::AssertionFailure() << "no golden " << golden;
-  const engine::Image expected = engine::readImage(golden);
-  const snapshot::Tolerance tolerance;
-  const auto c = compareImages(actual, expected, tolerance.max_channel_difference);
-  if (snapshot::passes(c, tolerance)) return ::testing::AssertionSuccess();
-  const fs::path out = fs::current_path() / "snapshot-failures";
-  fs::create_directories(out);
-  engine::writePng(out / (name + ".actual.png"), actual);
-  if (c.same_size)
-    engine::writePng(out / (name + ".diff.png"),
-                     snapshot::diffImage(actual, expected, tolerance.max_channel_difference));
-  return ::testing::AssertionFailure()
-         << name << ": " << c.differing_pixels << " pixels (" << 100.0 * c.differing_fraction
-         << "%) differ, max " << c.max_difference << "; see " << out;
-}
-
 engine::Renderer& renderer() {
   return snapshot::sharedRenderer();
 }
@@ -127,9 +97,9 @@ TEST(AssetGolden, HumanSeatedWithArmsOut) {
   engine::Scene scene;
   scene.instances.push_back(human.instance({}));
   scene.instances.push_back(prop("swivel_chair.glb", Eigen::Vector3f::Zero()));
-  EXPECT_TRUE(matchesAssetGolden(
+  EXPECT_TRUE(snapshot::matchesGolden(
       renderer().render(scene, camera({2.6f, -1.6f, 1.5f}, {0.05f, 0, 0.8f}, 40)),
-      "human_arms_out"));
+      "assets/human_arms_out"));
 }
 
 TEST(AssetGolden, HumanElbowsAtNinetyPinching) {
@@ -144,9 +114,9 @@ TEST(AssetGolden, HumanElbowsAtNinetyPinching) {
   engine::Scene scene;
   scene.instances.push_back(human.instance(q));
   scene.instances.push_back(prop("swivel_chair.glb", Eigen::Vector3f::Zero()));
-  EXPECT_TRUE(matchesAssetGolden(
+  EXPECT_TRUE(snapshot::matchesGolden(
       renderer().render(scene, camera({1.5f, -1.0f, 1.3f}, {0.2f, 0, 0.85f}, 40)),
-      "human_elbows_90_pinch"));
+      "assets/human_elbows_90_pinch"));
 }
 
 TEST(AssetGolden, RobotStandingVertically) {
@@ -176,8 +146,8 @@ TEST(AssetGolden, RobotStandingVertically) {
           Eigen::Vector4f(material->color.r, material->color.g, material->color.b, 1.0f) / 0.8f;
     scene.instances.push_back(inst);
   }
-  EXPECT_TRUE(matchesAssetGolden(
-      renderer().render(scene, camera({2.4f, -1.8f, 1.4f}, {0, 0, 0.85f}, 45)), "robot_vertical"));
+  EXPECT_TRUE(snapshot::matchesGolden(
+      renderer().render(scene, camera({2.4f, -1.8f, 1.4f}, {0, 0, 0.85f}, 45)), "assets/robot_vertical"));
 }
 
 TEST(AssetGolden, PropsOnTheTable) {
@@ -188,8 +158,8 @@ TEST(AssetGolden, PropsOnTheTable) {
   scene.instances.push_back(prop("glasses.glb", {0.05f, 0.2f, top}, 20));
   scene.instances.push_back(prop("bar.glb", {-0.3f, 0.1f, top}, 90));
   scene.instances.push_back(prop("mug.glb", {0.25f, 0.35f, top}, 30));
-  EXPECT_TRUE(matchesAssetGolden(
-      renderer().render(scene, camera({1.3f, -1.1f, 1.45f}, {0, 0, 0.72f}, 40)), "props_on_table"));
+  EXPECT_TRUE(snapshot::matchesGolden(
+      renderer().render(scene, camera({1.3f, -1.1f, 1.45f}, {0, 0, 0.72f}, 40)), "assets/props_on_table"));
 }
 
 // The first frame of each shipped task, through the app's own scene assembly.
@@ -207,7 +177,7 @@ TEST_P(TaskInitialScene, MatchesGolden) {
   app::renderShot(shot, request);
   const engine::Image frame = engine::readImage(out / (shot.name + ".0001.png"));
   fs::remove_all(out);
-  EXPECT_TRUE(matchesAssetGolden(frame, "task_" + name));
+  EXPECT_TRUE(snapshot::matchesGolden(frame, "assets/task_" + name));
 }
 
 INSTANTIATE_TEST_SUITE_P(Tasks, TaskInitialScene,
