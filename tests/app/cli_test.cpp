@@ -3,6 +3,9 @@
 #include "app/cli.hpp"
 
 #include <gtest/gtest.h>
+#include <pty.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -137,6 +140,50 @@ TEST(Cli, RenderWritesFramesOrSaysItCannotRunHere) {
   EXPECT_FALSE(fs::exists(out / "glasses_on_head.0003.png"));
   // Not a terminal: no progress bar.
   EXPECT_EQ(result.err.find('\r'), std::string::npos);
+}
+
+TEST(Cli, RenderDrawsAProgressBarOnATerminal) {
+  // Run intent on a pseudo-terminal: stderr is a TTY, so the bar is drawn in place.
+  ScratchFolder scratch("cli-render-tty");
+  const std::string binary = testing::intentBinary().string();
+  const std::string out = (scratch.path() / "frames").string();
+  int terminal = -1;
+  const pid_t child = forkpty(&terminal, nullptr, nullptr, nullptr);
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    execl(binary.c_str(), binary.c_str(), "render", kSketch.c_str(), "-o", out.c_str(), "--frames",
+          "1-2", "--size", "64x48", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  std::string printed;
+  char buffer[4096];
+  for (ssize_t n; (n = read(terminal, buffer, sizeof buffer)) > 0;)
+    printed.append(buffer, static_cast<size_t>(n));
+  close(terminal);
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFEXITED(status));
+  if (WEXITSTATUS(status) == 3) GTEST_SKIP() << "no renderer here: " << printed;
+  ASSERT_EQ(WEXITSTATUS(status), 0) << printed;
+  EXPECT_NE(printed.find("\rrender ["), std::string::npos) << printed;
+  EXPECT_NE(printed.find("] 2/2"), std::string::npos) << printed;
+  EXPECT_NE(printed.find("intent: wrote 2 frames"), std::string::npos) << printed;
+
+  // --quiet on the same terminal: no bar, no summary.
+  const pid_t quiet = forkpty(&terminal, nullptr, nullptr, nullptr);
+  ASSERT_GE(quiet, 0);
+  if (quiet == 0) {
+    execl(binary.c_str(), binary.c_str(), "render", "-q", kSketch.c_str(), "-o", out.c_str(),
+          "--size", "64x48", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  printed.clear();
+  for (ssize_t n; (n = read(terminal, buffer, sizeof buffer)) > 0;)
+    printed.append(buffer, static_cast<size_t>(n));
+  close(terminal);
+  ASSERT_EQ(waitpid(quiet, &status, 0), quiet);
+  EXPECT_EQ(WEXITSTATUS(status), 0);
+  EXPECT_EQ(printed, "");
 }
 
 }  // namespace
