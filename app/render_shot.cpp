@@ -68,8 +68,17 @@ void appendRobotLinks(const ActorSpec& actor, std::vector<Placed>& placed) {
   for (const UrdfLink& link : robot.links) {
     const int index = tree.findLink(link.name);
     if (index < 0) continue;
-    for (const UrdfGeometry& visual : link.visuals)
-      placed.push_back({visualModel(visual, actor), toFloat(world_from_link[static_cast<size_t>(index)] * visual.origin)});
+    for (const UrdfGeometry& visual : link.visuals) {
+      engine::Model model = visualModel(visual, actor);
+      for (engine::Material& material : model.materials) material.base_color = visual.color.cast<float>();
+      if (model.materials.empty()) {
+        engine::Material material;
+        material.base_color = visual.color.cast<float>();
+        model.materials.push_back(material);
+        for (engine::Mesh& mesh : model.meshes) mesh.material = 0;
+      }
+      placed.push_back({std::move(model), toFloat(world_from_link[static_cast<size_t>(index)] * visual.origin)});
+    }
   }
 }
 

@@ -161,10 +161,15 @@ UrdfRobot parseUrdfString(const std::string& xml, const std::string& file,
     const SourceLocation where = locate(xml, file, "link", link->name);
     UrdfLink out;
     out.name = link->name;
-    for (const urdf::VisualSharedPtr& visual : link->visual_array)
-      if (visual)
-        out.visuals.push_back(
-            convertGeometry(visual->geometry, visual->origin, base_dir, where, link->name));
+    for (const urdf::VisualSharedPtr& visual : link->visual_array) {
+      if (!visual) continue;
+      out.visuals.push_back(convertGeometry(visual->geometry, visual->origin, base_dir, where, link->name));
+      // urdfdom resolves <material name=.../> references to the robot's named materials.
+      if (visual->material) {
+        const urdf::Color& c = visual->material->color;
+        out.visuals.back().color = Eigen::Vector4d(c.r, c.g, c.b, c.a);
+      }
+    }
     for (const urdf::CollisionSharedPtr& collision : link->collision_array)
       if (collision)
         out.collisions.push_back(

@@ -28,6 +28,7 @@ struct UrdfGeometry {
   Eigen::Vector3d size = Eigen::Vector3d::Zero();   // box: x, y, z; cylinder: radius, length, 0;
                                                     // sphere: radius, 0, 0 [m]
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  // link -> shape
+  Eigen::Vector4d color{0.8, 0.8, 0.8, 1.0};  // visuals: the <material> colour (linear RGBA), else grey
 };
 
 // One link.

@@ -127,3 +127,22 @@ TEST(Urdf, ContinuousJointsGetAFullTurn) {
 
 }  // namespace
 }  // namespace intent::app
+
+namespace intent::app {
+namespace {
+
+TEST(Urdf, VisualsCarryTheirMaterialColour) {
+  const std::string xml = R"(<robot name="r">
+  <material name="orange"><color rgba="0.85 0.45 0.1 1"/></material>
+  <link name="base"><visual><geometry><box size="1 1 1"/></geometry><material name="orange"/></visual></link>
+  <link name="tip"><visual><geometry><sphere radius="0.1"/></geometry></visual></link>
+  <joint name="j" type="fixed"><parent link="base"/><child link="tip"/></joint>
+</robot>)";
+  const UrdfRobot robot = parseUrdfString(xml, "inline.urdf");
+  ASSERT_EQ(robot.links.size(), 2u);
+  EXPECT_TRUE(robot.links[0].visuals.at(0).color.isApprox(Eigen::Vector4d(0.85, 0.45, 0.1, 1)));
+  EXPECT_TRUE(robot.links[1].visuals.at(0).color.isApprox(Eigen::Vector4d(0.8, 0.8, 0.8, 1)));  // none given
+}
+
+}  // namespace
+}  // namespace intent::app
