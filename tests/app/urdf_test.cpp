@@ -140,7 +140,8 @@ TEST(Urdf, VisualsCarryTheirMaterialColour) {
 </robot>)";
   const UrdfRobot robot = parseUrdfString(xml, "inline.urdf");
   ASSERT_EQ(robot.links.size(), 2u);
-  EXPECT_TRUE(robot.links[0].visuals.at(0).color.isApprox(Eigen::Vector4d(0.85, 0.45, 0.1, 1)));
+  EXPECT_TRUE(robot.links[0].visuals.at(0).color.isApprox(Eigen::Vector4d(0.85, 0.45, 0.1, 1), 1e-6))  // urdfdom stores floats
+      << robot.links[0].name << " " << robot.links[0].visuals.at(0).color.transpose();
   EXPECT_TRUE(robot.links[1].visuals.at(0).color.isApprox(Eigen::Vector4d(0.8, 0.8, 0.8, 1)));  // none given
 }
 
