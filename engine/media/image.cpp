@@ -1,7 +1,8 @@
 #include "engine/media/image.hpp"
 
+#include "engine/media/atomic_file.hpp"
+
 #include <spng.h>
-#include <unistd.h>
 
 #include <cstdio>
 #include <fstream>
@@ -44,31 +45,9 @@ std::vector<std::uint8_t> encodePng(const Image& image, PngEffort effort) {
   return bytes;
 }
 
-void writeFileAtomic(const std::filesystem::path& path, const std::vector<std::uint8_t>& bytes) {
-  // The temporary name carries the process id so concurrent writers never share one.
-  std::filesystem::path temp = path;
-  temp += ".tmp" + std::to_string(::getpid());
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + temp.string());
-    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-    out.close();
-    if (!out) {
-      std::error_code ignored;
-      std::filesystem::remove(temp, ignored);
-      throw std::runtime_error("cannot write " + temp.string() + " (disk full?)");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(temp, path, ec);
-  if (ec) {
-    std::filesystem::remove(temp, ec);
-    throw std::runtime_error("cannot move " + temp.string() + " to " + path.string());
-  }
-}
-
 void writePng(const std::filesystem::path& path, const Image& image, PngEffort effort) {
-  writeFileAtomic(path, encodePng(image, effort));
+  const std::vector<std::uint8_t> bytes = encodePng(image, effort);
+  writeFileAtomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 Image readImage(const std::filesystem::path& path) {

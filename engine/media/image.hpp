@@ -26,11 +26,7 @@ enum class PngEffort { kFast, kSmall };
 // Encodes `image` as PNG bytes with libspng. Throws std::runtime_error on encoder failure.
 std::vector<std::uint8_t> encodePng(const Image& image, PngEffort effort = PngEffort::kFast);
 
-// Writes bytes to `path` atomically: a temporary file in the same folder, then rename.
-// An interrupted run leaves either the old file or the new one, never half of one.
-void writeFileAtomic(const std::filesystem::path& path, const std::vector<std::uint8_t>& bytes);
-
-// encodePng + writeFileAtomic.
+// encodePng + writeFileAtomically (engine/media/atomic_file.hpp).
 void writePng(const std::filesystem::path& path, const Image& image, PngEffort effort = PngEffort::kFast);
 
 // Reads a PNG (or any format stb_image reads) as RGB. Throws std::runtime_error.

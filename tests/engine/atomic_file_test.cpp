@@ -1,5 +1,5 @@
 // Atomic writes: the target holds either its old or its new bytes, never a temporary.
-#include "app/atomic_file.hpp"
+#include "engine/media/atomic_file.hpp"
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -11,7 +11,7 @@
 #include <sstream>
 #include <thread>
 
-namespace intent::app {
+namespace intent::engine {
 namespace {
 
 namespace fs = std::filesystem;
@@ -109,4 +109,4 @@ TEST_F(AtomicFileTest, AnInterruptedWriteLeavesNoFileBehind) {
 }
 
 }  // namespace
-}  // namespace intent::app
+}  // namespace intent::engine

@@ -1,4 +1,4 @@
-#include "app/atomic_file.hpp"
+#include "engine/media/atomic_file.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -11,7 +11,7 @@
 #include <string>
 #include <system_error>
 
-namespace intent::app {
+namespace intent::engine {
 
 namespace fs = std::filesystem;
 
@@ -108,4 +108,4 @@ void removeTemporariesOnInterrupt() {
     std::signal(signal_number, removeTemporariesAndExit);
 }
 
-}  // namespace intent::app
+}  // namespace intent::engine
