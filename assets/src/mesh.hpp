@@ -42,4 +42,16 @@ Mesh makePrism(const std::vector<Eigen::Vector2d>& outline, double z0, double z1
 // Axis-aligned bounds of all positions: min and max corners.
 std::pair<Eigen::Vector3d, Eigen::Vector3d> bounds(const std::vector<Mesh>& meshes);
 
+// A pose from a translation, and from a translation and a rotation.
+inline Eigen::Isometry3d at(const Eigen::Vector3d& t) {
+  Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
+  p.translation() = t;
+  return p;
+}
+inline Eigen::Isometry3d at(const Eigen::Vector3d& t, const Eigen::Matrix3d& r) {
+  Eigen::Isometry3d p = at(t);
+  p.linear() = r;
+  return p;
+}
+
 }  // namespace intent::assets

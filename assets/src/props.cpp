@@ -14,16 +14,6 @@ using Eigen::Vector2d;
 using Eigen::Vector3d;
 constexpr double kPi = std::numbers::pi;
 
-Isometry3d at(const Vector3d& t) {
-  Isometry3d p = Isometry3d::Identity();
-  p.translation() = t;
-  return p;
-}
-Isometry3d at(const Vector3d& t, const Eigen::Matrix3d& r) {
-  Isometry3d p = at(t);
-  p.linear() = r;
-  return p;
-}
 // Rotation taking +Z to +X (for things built along Z that should lie along X).
 Eigen::Matrix3d zToX() {
   return Eigen::AngleAxisd(kPi / 2, Vector3d::UnitY()).toRotationMatrix();

@@ -25,16 +25,6 @@ constexpr double kJoint1Height = 0.40;      // top of the pedestal
 constexpr double kFlange = 0.056;           // wrist centre to the flange face (d6)
 constexpr double kPalmThickness = 0.03;
 
-Isometry3d at(const Vector3d& t) {
-  Isometry3d p = Isometry3d::Identity();
-  p.translation() = t;
-  return p;
-}
-Isometry3d at(const Vector3d& t, const Eigen::Matrix3d& r) {
-  Isometry3d p = at(t);
-  p.linear() = r;
-  return p;
-}
 Eigen::Matrix3d zToY() {
   return Eigen::AngleAxisd(-kPi / 2, Vector3d::UnitX()).toRotationMatrix();
 }
