@@ -359,6 +359,8 @@ Image Renderer::render(const Scene& scene, const Camera& camera) {
     p->set("u_camera_position", camera.position);
     p->set("u_shadow_texel", texel);
   }
+  r.drawMeshes(scene, false, clip_from_world, light_clip_from_world);
+  // The ground last: the depth test rejects what the meshes cover before it is shaded.
   if (s.ground) {
     ShaderProgram& g = r.ground_program;
     const float fade = std::max(8.0f * std::max(0.5f * box.diagonal().norm(), 0.5f),
@@ -374,7 +376,6 @@ Image Renderer::render(const Scene& scene, const Camera& camera) {
     glBindVertexArray(r.empty_vao.get());
     glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
   }
-  r.drawMeshes(scene, false, clip_from_world, light_clip_from_world);
   glFinish();
   r.timings.draw_s = secondsSince(start);
 
