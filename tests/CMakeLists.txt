@@ -2,6 +2,8 @@
 # Each test file is its own executable, linked against its layer's library; labels let
 # CI pick the unit tests for the sanitizer run (ctest -L unit).
 find_package(GTest REQUIRED)
+# Unit-labelled test executables that render through Mesa (see intent_add_tests).
+set(INTENT_GL_TESTS app_cli_test)
 include(GoogleTest)
 
 function(intent_add_tests layer library labels)
@@ -12,8 +14,16 @@ function(intent_add_tests layer library labels)
     add_executable(${target} ${source})
     target_link_libraries(${target} PRIVATE ${library} GTest::gtest GTest::gtest_main)
     target_compile_definitions(${target} PRIVATE INTENT_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+    # Tests that make a GL context (directly or through build/intent): under ASan, Mesa's
+    # llvmpipe leaks ~100 bytes from a driver module it unloads at exit, which LeakSanitizer
+    # cannot attribute or suppress by name. Leak checking is off for them alone; the address
+    # and undefined-behaviour checks stay on.
+    set(environment "")
+    if(INTENT_SANITIZE AND target IN_LIST INTENT_GL_TESTS)
+      set(environment "ASAN_OPTIONS=detect_leaks=0")
+    endif()
     gtest_discover_tests(${target} TEST_PREFIX "${layer}." PROPERTIES LABELS "${labels}"
-                         DISCOVERY_TIMEOUT 60)
+                         ENVIRONMENT "${environment}" DISCOVERY_TIMEOUT 60)
   endforeach()
 endfunction()
 
