@@ -650,6 +650,28 @@ std::vector<int> candidateBones(const Skeleton& sk, int bone) {
   }
   return {out.begin(), out.end()};
 }
+// The four strongest (weight, joint) influences, ties to the lower joint, with those under 1%
+// of the total dropped and the rest renormalised to sum to one.
+VertexWeights strongestFour(std::vector<std::pair<double, int>> influences) {
+  std::sort(influences.begin(), influences.end(), [](const auto& x, const auto& y) {
+    return x.first != y.first ? x.first > y.first : x.second < y.second;
+  });
+  influences.resize(std::min<std::size_t>(influences.size(), 4));
+  double total = 0;
+  for (const auto& e : influences) total += e.first;
+  std::vector<std::pair<double, int>> kept;
+  for (const auto& e : influences)
+    if (e.first / total >= 0.01) kept.push_back(e);
+  total = 0;
+  for (const auto& e : kept) total += e.first;
+  VertexWeights out;
+  for (std::size_t k = 0; k < kept.size(); ++k) {
+    out.joint[k] = kept[k].second;
+    out.weight[k] = kept[k].first / total;
+  }
+  return out;
+}
+
 
 // Inverse-distance weights (power 6) over the candidates, top four, normalised.
 VertexWeights skinWeights(const Skeleton& sk, const Vector3d& p, int owner,
@@ -662,24 +684,7 @@ VertexWeights skinWeights(const Skeleton& sk, const Vector3d& p, int owner,
     d = std::max(d, 1e-4);
     w.emplace_back(std::pow(1.0 / d, 6.0), b);
   }
-  std::sort(w.begin(), w.end(), [](const auto& x, const auto& y) {
-    return x.first != y.first ? x.first > y.first : x.second < y.second;
-  });
-  w.resize(std::min<std::size_t>(w.size(), 4));
-  double total = 0;
-  for (const auto& e : w) total += e.first;
-  // Drop influences under 1% and renormalise.
-  std::vector<std::pair<double, int>> kept;
-  for (const auto& e : w)
-    if (e.first / total >= 0.01) kept.push_back(e);
-  total = 0;
-  for (const auto& e : kept) total += e.first;
-  VertexWeights out;
-  for (std::size_t k = 0; k < kept.size(); ++k) {
-    out.joint[k] = kept[k].second;
-    out.weight[k] = kept[k].first / total;
-  }
-  return out;
+  return strongestFour(std::move(w));
 }
 
 // The smallest capsule around the given points along their principal axis.
@@ -788,25 +793,9 @@ std::string generateHuman(const std::string& assets_dir, std::string& report) {
       w.swap(next);
     }
     for (std::size_t v = 0; v < nv; ++v) {
-      std::vector<std::pair<double, int>> sorted;
-      for (const auto& [j, x] : w[v]) sorted.emplace_back(x, j);
-      std::sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) {
-        return a.first != b.first ? a.first > b.first : a.second < b.second;
-      });
-      sorted.resize(std::min<std::size_t>(sorted.size(), 4));
-      double total = 0;
-      for (const auto& e : sorted) total += e.first;
-      std::vector<std::pair<double, int>> kept;
-      for (const auto& e : sorted)
-        if (e.first / total >= 0.01) kept.push_back(e);
-      total = 0;
-      for (const auto& e : kept) total += e.first;
-      VertexWeights out;
-      for (std::size_t k = 0; k < kept.size(); ++k) {
-        out.joint[k] = kept[k].second;
-        out.weight[k] = kept[k].first / total;
-      }
-      weights[v] = out;
+      std::vector<std::pair<double, int>> influences;
+      for (const auto& [j, x] : w[v]) influences.emplace_back(x, j);
+      weights[v] = strongestFour(std::move(influences));
     }
   }
 
