@@ -22,7 +22,9 @@ engine::Model loadOrReport(const std::filesystem::path& file, const SourceLocati
   }
 }
 
-Eigen::Affine3f toFloat(const Eigen::Isometry3d& pose) { return Eigen::Affine3f(pose.matrix().cast<float>()); }
+Eigen::Affine3f toFloat(const Eigen::Isometry3d& pose) {
+  return Eigen::Affine3f(pose.matrix().cast<float>());
+}
 
 // One loaded model and where it stands.
 struct Placed {
@@ -37,7 +39,9 @@ engine::Model visualModel(const UrdfGeometry& geometry, const ActorSpec& actor) 
     case UrdfGeometry::Kind::kMesh: {
       engine::Model model = loadOrReport(geometry.mesh_path, actor.where);
       // The mesh's scale applies in the link frame, under the visual's origin.
-      model.nodes[0].rest = Eigen::Affine3f(Eigen::Scaling(Eigen::Vector3f(geometry.scale.cast<float>()))) * model.nodes[0].rest;
+      model.nodes[0].rest =
+          Eigen::Affine3f(Eigen::Scaling(Eigen::Vector3f(geometry.scale.cast<float>()))) *
+          model.nodes[0].rest;
       return model;
     }
     case UrdfGeometry::Kind::kBox:
@@ -70,14 +74,16 @@ void appendRobotLinks(const ActorSpec& actor, std::vector<Placed>& placed) {
     if (index < 0) continue;
     for (const UrdfGeometry& visual : link.visuals) {
       engine::Model model = visualModel(visual, actor);
-      for (engine::Material& material : model.materials) material.base_color = visual.color.cast<float>();
+      for (engine::Material& material : model.materials)
+        material.base_color = visual.color.cast<float>();
       if (model.materials.empty()) {
         engine::Material material;
         material.base_color = visual.color.cast<float>();
         model.materials.push_back(material);
         for (engine::Mesh& mesh : model.meshes) mesh.material = 0;
       }
-      placed.push_back({std::move(model), toFloat(world_from_link[static_cast<size_t>(index)] * visual.origin)});
+      placed.push_back(
+          {std::move(model), toFloat(world_from_link[static_cast<size_t>(index)] * visual.origin)});
     }
   }
 }
@@ -93,14 +99,17 @@ std::vector<Placed> loadShotModels(const Shot& shot) {
     const auto bounds = engine::modelBounds(p.model, engine::Pose(p.model).worldTransforms());
     float top = -1e30f;
     for (int c = 0; c < 8; ++c)
-      top = std::max(top, (p.world_from_model * bounds.corner(static_cast<Eigen::AlignedBox3f::CornerType>(c))).z());
+      top = std::max(
+          top, (p.world_from_model * bounds.corner(static_cast<Eigen::AlignedBox3f::CornerType>(c)))
+                   .z());
     prop_top_world[prop.name] = top;
     placed.push_back(std::move(p));
   }
   for (const ActorSpec& actor : shot.actors) {
     // Humanoids stand in their asset's rest pose, robots in their rest configuration, until
     // a plan poses them.
-    if (!actor.asset.empty()) placed.push_back({loadOrReport(actor.asset, actor.where), toFloat(actor.world_from_base)});
+    if (!actor.asset.empty())
+      placed.push_back({loadOrReport(actor.asset, actor.where), toFloat(actor.world_from_base)});
     if (!actor.urdf.empty()) appendRobotLinks(actor, placed);
   }
   for (const ObjectSpec& object : shot.objects) {
@@ -114,7 +123,9 @@ std::vector<Placed> loadShotModels(const Shot& shot) {
       const auto bounds = engine::modelBounds(p.model, engine::Pose(p.model).worldTransforms());
       float bottom = 1e30f;
       for (int c = 0; c < 8; ++c)
-        bottom = std::min(bottom, (p.world_from_model * bounds.corner(static_cast<Eigen::AlignedBox3f::CornerType>(c))).z());
+        bottom = std::min(bottom, (p.world_from_model *
+                                   bounds.corner(static_cast<Eigen::AlignedBox3f::CornerType>(c)))
+                                      .z());
       p.world_from_model.pretranslate(Eigen::Vector3f(0, 0, it->second - bottom));
     }
     placed.push_back(std::move(p));
@@ -132,8 +143,9 @@ std::string frameName(const Shot& shot, int frame) {
 
 void renderShot(const Shot& shot, const RenderRequest& request, const FrameProgress& progress) {
   if (request.first_frame < 1 || request.last_frame < request.first_frame)
-    throw InputError({}, "--frames must be A-B with 1 <= A <= B, not " + std::to_string(request.first_frame) +
-                             "-" + std::to_string(request.last_frame));
+    throw InputError({}, "--frames must be A-B with 1 <= A <= B, not " +
+                             std::to_string(request.first_frame) + "-" +
+                             std::to_string(request.last_frame));
   // Everything that can fail on input or on this machine happens before the folder exists.
   std::vector<Placed> placed = loadShotModels(shot);
   engine::RenderSettings settings;
@@ -141,7 +153,8 @@ void renderShot(const Shot& shot, const RenderRequest& request, const FrameProgr
   settings.height = request.height;
   engine::Renderer renderer(settings);
   engine::Scene scene;
-  for (const Placed& p : placed) scene.instances.push_back({renderer.upload(p.model), p.world_from_model, {}});
+  for (const Placed& p : placed)
+    scene.instances.push_back({renderer.upload(p.model), p.world_from_model, {}});
 
   engine::Camera camera;
   const float aspect = static_cast<float>(request.width) / static_cast<float>(request.height);
@@ -154,12 +167,15 @@ void renderShot(const Shot& shot, const RenderRequest& request, const FrameProgr
     camera.near_m = std::max(0.01f, std::min(0.1f, 0.1f * distance));
     camera.far_m = distance + 40 * std::max(radius, 1.0f);
   } else {
-    camera = engine::frameBounds(renderer.bounds(scene), aspect, Eigen::Vector3f(1.0f, -1.3f, 0.75f));
+    camera =
+        engine::frameBounds(renderer.bounds(scene), aspect, Eigen::Vector3f(1.0f, -1.3f, 0.75f));
   }
 
   std::error_code ec;
   std::filesystem::create_directories(request.output_dir, ec);
-  if (ec) throw InputError({}, "cannot create output folder " + request.output_dir.string() + ": " + ec.message());
+  if (ec)
+    throw InputError(
+        {}, "cannot create output folder " + request.output_dir.string() + ": " + ec.message());
   engine::FrameWriter writer;
   const int total = request.last_frame - request.first_frame + 1;
   for (int frame = request.first_frame; frame <= request.last_frame; ++frame) {

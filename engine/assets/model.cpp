@@ -29,7 +29,8 @@ Eigen::Affine3f yUpToZUp() {
 
 bool isZUpByType(const std::filesystem::path& file) {
   std::string ext = file.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   return ext == ".stl";
 }
 
@@ -44,11 +45,13 @@ void collectNodes(const aiNode* node, int parent, Model& model,
   out.rest = Eigen::Affine3f(toEigen(node->mTransformation));
   model.nodes.push_back(out);
   index[node] = self;
-  for (unsigned i = 0; i < node->mNumChildren; ++i) collectNodes(node->mChildren[i], self, model, index);
+  for (unsigned i = 0; i < node->mNumChildren; ++i)
+    collectNodes(node->mChildren[i], self, model, index);
 }
 
-int loadTexture(const aiScene* scene, const aiMaterial* material, const std::filesystem::path& folder,
-                Model& model, std::unordered_map<std::string, int>& cache) {
+int loadTexture(const aiScene* scene, const aiMaterial* material,
+                const std::filesystem::path& folder, Model& model,
+                std::unordered_map<std::string, int>& cache) {
   aiString path;
   if (material->GetTexture(aiTextureType_BASE_COLOR, 0, &path) != AI_SUCCESS &&
       material->GetTexture(aiTextureType_DIFFUSE, 0, &path) != AI_SUCCESS) {
@@ -102,8 +105,9 @@ int loadTexture(const aiScene* scene, const aiMaterial* material, const std::fil
   return result;
 }
 
-Material convertMaterial(const aiScene* scene, const aiMaterial* in, const std::filesystem::path& folder,
-                         Model& model, std::unordered_map<std::string, int>& cache) {
+Material convertMaterial(const aiScene* scene, const aiMaterial* in,
+                         const std::filesystem::path& folder, Model& model,
+                         std::unordered_map<std::string, int>& cache) {
   Material out;
   out.name = in->GetName().C_Str();
   aiColor4D color;
@@ -115,7 +119,8 @@ Material convertMaterial(const aiScene* scene, const aiMaterial* in, const std::
   if (in->Get(AI_MATKEY_ROUGHNESS_FACTOR, roughness) == AI_SUCCESS) out.roughness = roughness;
   out.texture = loadTexture(scene, in, folder, model, cache);
   // A texture replaces an unset diffuse colour, which many formats leave at zero.
-  if (out.texture >= 0 && out.base_color.head<3>().isZero()) out.base_color = Eigen::Vector4f::Ones();
+  if (out.texture >= 0 && out.base_color.head<3>().isZero())
+    out.base_color = Eigen::Vector4f::Ones();
   return out;
 }
 
@@ -129,28 +134,32 @@ Mesh convertMesh(const aiMesh* in, int node, float scale, Model& model,
   out.positions.resize(n);
   out.normals.resize(n);
   for (unsigned v = 0; v < n; ++v) {
-    out.positions[v] = Eigen::Vector3f(in->mVertices[v].x, in->mVertices[v].y, in->mVertices[v].z) * scale;
-    out.normals[v] = in->HasNormals()
-                         ? Eigen::Vector3f(in->mNormals[v].x, in->mNormals[v].y, in->mNormals[v].z)
-                               .normalized()
-                         : Eigen::Vector3f::UnitZ();
+    out.positions[v] =
+        Eigen::Vector3f(in->mVertices[v].x, in->mVertices[v].y, in->mVertices[v].z) * scale;
+    out.normals[v] =
+        in->HasNormals()
+            ? Eigen::Vector3f(in->mNormals[v].x, in->mNormals[v].y, in->mNormals[v].z).normalized()
+            : Eigen::Vector3f::UnitZ();
     if (!out.normals[v].allFinite()) out.normals[v] = Eigen::Vector3f::UnitZ();
   }
   if (in->HasTextureCoords(0)) {
     out.uvs.resize(n);
-    for (unsigned v = 0; v < n; ++v) out.uvs[v] = {in->mTextureCoords[0][v].x, in->mTextureCoords[0][v].y};
+    for (unsigned v = 0; v < n; ++v)
+      out.uvs[v] = {in->mTextureCoords[0][v].x, in->mTextureCoords[0][v].y};
   }
   out.indices.reserve(static_cast<size_t>(in->mNumFaces) * 3);
   for (unsigned f = 0; f < in->mNumFaces; ++f) {
     const aiFace& face = in->mFaces[f];
     if (face.mNumIndices != 3) continue;  // points and lines are not drawn
     for (unsigned k = 0; k < 3; ++k)
-      if (face.mIndices[k] >= n) throw AssetError("mesh '" + out.name + "' has a face index out of range");
+      if (face.mIndices[k] >= n)
+        throw AssetError("mesh '" + out.name + "' has a face index out of range");
     out.indices.insert(out.indices.end(), face.mIndices, face.mIndices + 3);
   }
 
   if (in->HasBones()) {
-    if (in->mNumBones > 65535) throw AssetError("mesh '" + out.name + "' has more than 65535 bones");
+    if (in->mNumBones > 65535)
+      throw AssetError("mesh '" + out.name + "' has more than 65535 bones");
     Skin skin;
     out.joints.assign(n, {0, 0, 0, 0});
     out.weights.assign(n, Eigen::Vector4f::Zero());
@@ -160,7 +169,8 @@ Mesh convertMesh(const aiMesh* in, int node, float scale, Model& model,
       const aiNode* bone_node = scene->mRootNode->FindNode(bone->mName);
       auto it = bone_node ? node_index.find(bone_node) : node_index.end();
       if (it == node_index.end()) {
-        throw AssetError("bone '" + std::string(bone->mName.C_Str()) + "' has no node in the hierarchy");
+        throw AssetError("bone '" + std::string(bone->mName.C_Str()) +
+                         "' has no node in the hierarchy");
       }
       skin.joints.push_back(it->second);
       Eigen::Matrix4f inverse_bind = toEigen(bone->mOffsetMatrix);
@@ -178,7 +188,8 @@ Mesh convertMesh(const aiMesh* in, int node, float scale, Model& model,
     // skinned mesh means the first joint, the usual DCC behaviour.
     for (unsigned v = 0; v < n; ++v) {
       const float sum = out.weights[v].sum();
-      out.weights[v] = sum > 0 ? Eigen::Vector4f(out.weights[v] / sum) : Eigen::Vector4f(1, 0, 0, 0);
+      out.weights[v] =
+          sum > 0 ? Eigen::Vector4f(out.weights[v] / sum) : Eigen::Vector4f(1, 0, 0, 0);
     }
     out.skin = static_cast<int>(model.skins.size());
     model.skins.push_back(std::move(skin));
@@ -189,7 +200,8 @@ Mesh convertMesh(const aiMesh* in, int node, float scale, Model& model,
 void collectMeshes(const aiScene* scene, const aiNode* node, float scale, Model& model,
                    const std::unordered_map<const aiNode*, int>& node_index) {
   for (unsigned i = 0; i < node->mNumMeshes; ++i) {
-    if (node->mMeshes[i] >= scene->mNumMeshes) throw AssetError("a node refers to a mesh that does not exist");
+    if (node->mMeshes[i] >= scene->mNumMeshes)
+      throw AssetError("a node refers to a mesh that does not exist");
     const aiMesh* mesh = scene->mMeshes[node->mMeshes[i]];
     if (!(mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
     model.meshes.push_back(convertMesh(mesh, node_index.at(node), scale, model, node_index, scene));
@@ -217,11 +229,13 @@ Model loadModel(const std::filesystem::path& file, const ImportOptions& options)
   if (!std::filesystem::is_regular_file(file, ec)) {
     throw AssetError(file.string() + ": no such file");
   }
-  if (std::filesystem::file_size(file, ec) == 0) throw AssetError(file.string() + ": the file is empty");
+  if (std::filesystem::file_size(file, ec) == 0)
+    throw AssetError(file.string() + ": the file is empty");
 
   Assimp::Importer importer;
   importer.SetPropertyInteger(AI_CONFIG_PP_LBW_MAX_WEIGHTS, 4);
-  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
+                              aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   const unsigned flags = aiProcess_Triangulate | aiProcess_GenSmoothNormals |
                          aiProcess_JoinIdenticalVertices | aiProcess_LimitBoneWeights |
                          aiProcess_SortByPType | aiProcess_FlipUVs;
@@ -229,7 +243,8 @@ Model loadModel(const std::filesystem::path& file, const ImportOptions& options)
   // flaws in parts we never read (the minetest character's animation keys run one tick past
   // its duration). What we do read is range-checked below instead.
   const aiScene* scene = importer.ReadFile(file.string(), flags);
-  if (scene == nullptr || scene->mRootNode == nullptr || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)) {
+  if (scene == nullptr || scene->mRootNode == nullptr ||
+      (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)) {
     const char* why = importer.GetErrorString();
     throw AssetError(file.string() + ": cannot import: " +
                      (why && *why ? why : "the file is incomplete or has no scene"));
@@ -247,12 +262,14 @@ Model loadModel(const std::filesystem::path& file, const ImportOptions& options)
   std::unordered_map<std::string, int> texture_cache;
   const auto folder = file.parent_path();
   for (unsigned i = 0; i < scene->mNumMaterials; ++i)
-    model.materials.push_back(convertMaterial(scene, scene->mMaterials[i], folder, model, texture_cache));
+    model.materials.push_back(
+        convertMaterial(scene, scene->mMaterials[i], folder, model, texture_cache));
   collectMeshes(scene, scene->mRootNode, options.scale, model, node_index);
   if (model.meshes.empty()) throw AssetError(file.string() + ": the file has no triangle meshes");
   for (const Mesh& mesh : model.meshes) {
     for (const auto& p : mesh.positions)
-      if (!p.allFinite()) throw AssetError(file.string() + ": mesh '" + mesh.name + "' has non-finite vertices");
+      if (!p.allFinite())
+        throw AssetError(file.string() + ": mesh '" + mesh.name + "' has non-finite vertices");
   }
   return model;
 }
@@ -262,7 +279,8 @@ TextureImage loadTextureImage(const std::filesystem::path& file) {
   image.source = file.string();
   int channels = 0;
   stbi_uc* pixels = stbi_load(file.string().c_str(), &image.width, &image.height, &channels, 4);
-  if (pixels == nullptr) throw AssetError(file.string() + ": cannot read image: " + stbi_failure_reason());
+  if (pixels == nullptr)
+    throw AssetError(file.string() + ": cannot read image: " + stbi_failure_reason());
   image.rgba.assign(pixels, pixels + static_cast<size_t>(image.width) * image.height * 4);
   stbi_image_free(pixels);
   return image;
@@ -291,7 +309,8 @@ std::vector<Eigen::Affine3f> Pose::worldTransforms() const {
   return world;
 }
 
-std::vector<Eigen::Matrix4f> skinMatrices(const Skin& skin, const std::vector<Eigen::Affine3f>& world) {
+std::vector<Eigen::Matrix4f> skinMatrices(const Skin& skin,
+                                          const std::vector<Eigen::Affine3f>& world) {
   std::vector<Eigen::Matrix4f> out(skin.joints.size());
   for (size_t j = 0; j < skin.joints.size(); ++j)
     out[j] = world[static_cast<size_t>(skin.joints[j])].matrix() * skin.inverse_bind[j];

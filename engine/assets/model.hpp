@@ -18,13 +18,13 @@ namespace intent::engine {
 // pass computes world transforms.
 struct Node {
   std::string name;
-  int parent = -1;                                      // index into Model::nodes; -1 for the root
-  Eigen::Affine3f rest = Eigen::Affine3f::Identity();   // parent-from-node in the rest pose
+  int parent = -1;                                     // index into Model::nodes; -1 for the root
+  Eigen::Affine3f rest = Eigen::Affine3f::Identity();  // parent-from-node in the rest pose
 };
 
 // A skin: the joints (nodes) that deform one mesh and their inverse bind matrices.
 struct Skin {
-  std::vector<int> joints;                  // node indices
+  std::vector<int> joints;                    // node indices
   std::vector<Eigen::Matrix4f> inverse_bind;  // mesh space -> joint space at bind time
 };
 
@@ -32,13 +32,13 @@ struct Skin {
 struct Material {
   std::string name;
   Eigen::Vector4f base_color{0.8f, 0.8f, 0.8f, 1.0f};
-  int texture = -1;         // index into Model::textures; -1 = none
-  float roughness = 0.6f;   // 0 = mirror, 1 = fully diffuse
+  int texture = -1;        // index into Model::textures; -1 = none
+  float roughness = 0.6f;  // 0 = mirror, 1 = fully diffuse
 };
 
 // An 8-bit sRGB RGBA image used as a base-colour texture.
 struct TextureImage {
-  std::string source;        // file path or "embedded:N", for messages
+  std::string source;  // file path or "embedded:N", for messages
   int width = 0, height = 0;
   std::vector<std::uint8_t> rgba;  // rows top-first
 };
@@ -47,15 +47,15 @@ struct TextureImage {
 // (joint, weight) pairs per vertex; joint numbers index Skin::joints.
 struct Mesh {
   std::string name;
-  std::vector<Eigen::Vector3f> positions;     // mesh space
-  std::vector<Eigen::Vector3f> normals;       // unit, mesh space
-  std::vector<Eigen::Vector2f> uvs;           // empty when the mesh has none; origin top-left
+  std::vector<Eigen::Vector3f> positions;  // mesh space
+  std::vector<Eigen::Vector3f> normals;    // unit, mesh space
+  std::vector<Eigen::Vector2f> uvs;        // empty when the mesh has none; origin top-left
   std::vector<std::array<std::uint16_t, 4>> joints;  // empty for static meshes
-  std::vector<Eigen::Vector4f> weights;       // sum to 1 per vertex (skinned meshes)
-  std::vector<std::uint32_t> indices;         // triangles
-  int material = -1;                          // index into Model::materials
-  int node = -1;                              // the node this mesh is attached to
-  int skin = -1;                              // index into Model::skins; -1 = static
+  std::vector<Eigen::Vector4f> weights;              // sum to 1 per vertex (skinned meshes)
+  std::vector<std::uint32_t> indices;                // triangles
+  int material = -1;                                 // index into Model::materials
+  int node = -1;                                     // the node this mesh is attached to
+  int skin = -1;                                     // index into Model::skins; -1 = static
 
   std::size_t triangleCount() const { return indices.size() / 3; }
 };
@@ -68,7 +68,7 @@ struct Model {
   std::vector<Material> materials;
   std::vector<TextureImage> textures;
   std::vector<Skin> skins;
-  std::vector<std::string> warnings;   // non-fatal problems (e.g. a texture file not found)
+  std::vector<std::string> warnings;  // non-fatal problems (e.g. a texture file not found)
 
   // Index of the node called `name`, if any.
   std::optional<int> findNode(const std::string& name) const;
@@ -111,7 +111,9 @@ class Pose {
   // Replaces the rotation of node `node`, keeping its rest translation and scale.
   void setLocalRotation(int node, const Eigen::Quaternionf& rotation);
   // Replaces the whole local transform of `node`.
-  void setLocal(int node, const Eigen::Affine3f& local) { local_[static_cast<size_t>(node)] = local; }
+  void setLocal(int node, const Eigen::Affine3f& local) {
+    local_[static_cast<size_t>(node)] = local;
+  }
   const Eigen::Affine3f& local(int node) const { return local_[static_cast<size_t>(node)]; }
   // Model-from-node transforms of every node (parents first).
   std::vector<Eigen::Affine3f> worldTransforms() const;
@@ -126,6 +128,7 @@ class Pose {
 Eigen::AlignedBox3f modelBounds(const Model& model, const std::vector<Eigen::Affine3f>& node_world);
 
 // Per-joint skinning matrices of `skin` for node transforms `node_world`.
-std::vector<Eigen::Matrix4f> skinMatrices(const Skin& skin, const std::vector<Eigen::Affine3f>& node_world);
+std::vector<Eigen::Matrix4f> skinMatrices(const Skin& skin,
+                                          const std::vector<Eigen::Affine3f>& node_world);
 
 }  // namespace intent::engine

@@ -9,11 +9,12 @@ namespace {
 
 constexpr float kPi = std::numbers::pi_v<float>;
 
-void addQuad(Mesh& mesh, const Eigen::Vector3f& origin, const Eigen::Vector3f& u, const Eigen::Vector3f& v) {
+void addQuad(Mesh& mesh, const Eigen::Vector3f& origin, const Eigen::Vector3f& u,
+             const Eigen::Vector3f& v) {
   const auto base = static_cast<std::uint32_t>(mesh.positions.size());
   const Eigen::Vector3f normal = u.cross(v).normalized();
-  for (const Eigen::Vector2f& c : {Eigen::Vector2f(0, 0), Eigen::Vector2f(1, 0), Eigen::Vector2f(1, 1),
-                                  Eigen::Vector2f(0, 1)}) {
+  for (const Eigen::Vector2f& c : {Eigen::Vector2f(0, 0), Eigen::Vector2f(1, 0),
+                                   Eigen::Vector2f(1, 1), Eigen::Vector2f(0, 1)}) {
     mesh.positions.push_back(origin + c.x() * u + c.y() * v);
     mesh.normals.push_back(normal);
     mesh.uvs.push_back(c);
@@ -28,12 +29,12 @@ Mesh makeBox(const Eigen::Vector3f& size) {
   mesh.name = "box";
   const Eigen::Vector3f h = size / 2;
   const float x = h.x(), y = h.y(), z = h.z();
-  addQuad(mesh, {-x, -y, z}, {2 * x, 0, 0}, {0, 2 * y, 0});    // +Z
-  addQuad(mesh, {-x, y, -z}, {2 * x, 0, 0}, {0, -2 * y, 0});   // -Z
-  addQuad(mesh, {x, -y, -z}, {0, 2 * y, 0}, {0, 0, 2 * z});    // +X
-  addQuad(mesh, {-x, y, -z}, {0, -2 * y, 0}, {0, 0, 2 * z});   // -X
-  addQuad(mesh, {x, y, -z}, {-2 * x, 0, 0}, {0, 0, 2 * z});    // +Y
-  addQuad(mesh, {-x, -y, -z}, {2 * x, 0, 0}, {0, 0, 2 * z});   // -Y
+  addQuad(mesh, {-x, -y, z}, {2 * x, 0, 0}, {0, 2 * y, 0});   // +Z
+  addQuad(mesh, {-x, y, -z}, {2 * x, 0, 0}, {0, -2 * y, 0});  // -Z
+  addQuad(mesh, {x, -y, -z}, {0, 2 * y, 0}, {0, 0, 2 * z});   // +X
+  addQuad(mesh, {-x, y, -z}, {0, -2 * y, 0}, {0, 0, 2 * z});  // -X
+  addQuad(mesh, {x, y, -z}, {-2 * x, 0, 0}, {0, 0, 2 * z});   // +Y
+  addQuad(mesh, {-x, -y, -z}, {2 * x, 0, 0}, {0, 0, 2 * z});  // -Y
   return mesh;
 }
 
@@ -45,7 +46,8 @@ Mesh makeSphere(float radius, int segments) {
     const float theta = kPi * static_cast<float>(r) / static_cast<float>(rings);
     for (int s = 0; s <= segments; ++s) {
       const float phi = 2 * kPi * static_cast<float>(s) / static_cast<float>(segments);
-      const Eigen::Vector3f n(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
+      const Eigen::Vector3f n(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi),
+                              std::cos(theta));
       mesh.positions.push_back(radius * n);
       mesh.normals.push_back(n);
       mesh.uvs.emplace_back(static_cast<float>(s) / segments, static_cast<float>(r) / rings);
@@ -76,7 +78,8 @@ Mesh makeCylinder(float radius, float height, int segments) {
   ring(0, true, 0);
   ring(height, true, 0);
   for (std::uint32_t s = 0; s < static_cast<std::uint32_t>(segments); ++s)
-    mesh.indices.insert(mesh.indices.end(), {s, s + 1, s + stride, s + 1, s + 1 + stride, s + stride});
+    mesh.indices.insert(mesh.indices.end(),
+                        {s, s + 1, s + stride, s + 1, s + 1 + stride, s + stride});
   // Caps: a centre vertex and a ring with axial normals each.
   for (const float z : {0.0f, height}) {
     const float nz = z > 0 ? 1.0f : -1.0f;
@@ -87,14 +90,17 @@ Mesh makeCylinder(float radius, float height, int segments) {
     ring(z, false, nz);
     for (std::uint32_t s = 0; s < static_cast<std::uint32_t>(segments); ++s) {
       const std::uint32_t a = centre + 1 + s;
-      if (nz > 0) mesh.indices.insert(mesh.indices.end(), {centre, a, a + 1});
-      else mesh.indices.insert(mesh.indices.end(), {centre, a + 1, a});
+      if (nz > 0)
+        mesh.indices.insert(mesh.indices.end(), {centre, a, a + 1});
+      else
+        mesh.indices.insert(mesh.indices.end(), {centre, a + 1, a});
     }
   }
   return mesh;
 }
 
-Model makeModel(std::vector<Mesh> meshes, const std::vector<Eigen::Vector3f>& colors, const std::string& name) {
+Model makeModel(std::vector<Mesh> meshes, const std::vector<Eigen::Vector3f>& colors,
+                const std::string& name) {
   Model model;
   model.source = name;
   model.nodes.push_back({name, -1, Eigen::Affine3f::Identity()});

@@ -34,10 +34,15 @@ bool hasExtension(const char* list, const char* name) {
 std::string createOn(EGLDisplay display, EGLContext& context) {
   if (display == EGL_NO_DISPLAY) return "no display";
   EGLint major = 0, minor = 0;
-  if (!eglInitialize(display, &major, &minor)) return "eglInitialize: " + eglErrorName(eglGetError());
+  if (!eglInitialize(display, &major, &minor))
+    return "eglInitialize: " + eglErrorName(eglGetError());
   if (!eglBindAPI(EGL_OPENGL_API)) return "eglBindAPI(OpenGL): " + eglErrorName(eglGetError());
-  const EGLint attributes[] = {EGL_CONTEXT_MAJOR_VERSION, 4, EGL_CONTEXT_MINOR_VERSION, 5,
-                               EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+  const EGLint attributes[] = {EGL_CONTEXT_MAJOR_VERSION,
+                               4,
+                               EGL_CONTEXT_MINOR_VERSION,
+                               5,
+                               EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                               EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
                                EGL_NONE};
   context = eglCreateContext(display, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attributes);
   if (context == EGL_NO_CONTEXT) {
@@ -62,11 +67,12 @@ EGLDisplay hardwareDeviceDisplay(std::string& why) {
     why = "EGL_EXT_platform_device not offered";
     return EGL_NO_DISPLAY;
   }
-  auto query_devices = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
-  auto query_string =
-      reinterpret_cast<PFNEGLQUERYDEVICESTRINGEXTPROC>(eglGetProcAddress("eglQueryDeviceStringEXT"));
-  auto get_display =
-      reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
+  auto query_devices =
+      reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
+  auto query_string = reinterpret_cast<PFNEGLQUERYDEVICESTRINGEXTPROC>(
+      eglGetProcAddress("eglQueryDeviceStringEXT"));
+  auto get_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
+      eglGetProcAddress("eglGetPlatformDisplayEXT"));
   if (!query_devices || !query_string || !get_display) {
     why = "device query entry points missing";
     return EGL_NO_DISPLAY;
@@ -94,8 +100,8 @@ EGLDisplay surfacelessDisplay(std::string& why) {
     why = "EGL_MESA_platform_surfaceless not offered";
     return EGL_NO_DISPLAY;
   }
-  auto get_display =
-      reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
+  auto get_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
+      eglGetProcAddress("eglGetPlatformDisplayEXT"));
   if (!get_display) {
     why = "eglGetPlatformDisplayEXT missing";
     return EGL_NO_DISPLAY;
@@ -115,8 +121,8 @@ GlContext::GlContext() {
   for (const char* platform : {"device", "surfaceless"}) {
     if (!only.empty() && only != platform) continue;
     std::string why;
-    EGLDisplay display = std::strcmp(platform, "device") == 0 ? hardwareDeviceDisplay(why)
-                                                              : surfacelessDisplay(why);
+    EGLDisplay display =
+        std::strcmp(platform, "device") == 0 ? hardwareDeviceDisplay(why) : surfacelessDisplay(why);
     EGLContext context = EGL_NO_CONTEXT;
     if (display != EGL_NO_DISPLAY) why = createOn(display, context);
     if (why.empty()) {
@@ -133,7 +139,9 @@ GlContext::GlContext() {
                  "); on Debian install libegl-mesa0 and libgl1-mesa-dri");
 }
 
-GlContext::~GlContext() { release(); }
+GlContext::~GlContext() {
+  release();
+}
 
 GlContext::GlContext(GlContext&& other) noexcept
     : display_(std::exchange(other.display_, nullptr)),

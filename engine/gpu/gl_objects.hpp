@@ -43,19 +43,35 @@ class GlObject {
 
 namespace gl_traits {
 struct Buffer {
-  static GLuint create() { GLuint n = 0; glCreateBuffers(1, &n); return n; }
+  static GLuint create() {
+    GLuint n = 0;
+    glCreateBuffers(1, &n);
+    return n;
+  }
   static void destroy(GLuint n) { glDeleteBuffers(1, &n); }
 };
 struct VertexArray {
-  static GLuint create() { GLuint n = 0; glCreateVertexArrays(1, &n); return n; }
+  static GLuint create() {
+    GLuint n = 0;
+    glCreateVertexArrays(1, &n);
+    return n;
+  }
   static void destroy(GLuint n) { glDeleteVertexArrays(1, &n); }
 };
 struct Framebuffer {
-  static GLuint create() { GLuint n = 0; glCreateFramebuffers(1, &n); return n; }
+  static GLuint create() {
+    GLuint n = 0;
+    glCreateFramebuffers(1, &n);
+    return n;
+  }
   static void destroy(GLuint n) { glDeleteFramebuffers(1, &n); }
 };
 struct Renderbuffer {
-  static GLuint create() { GLuint n = 0; glCreateRenderbuffers(1, &n); return n; }
+  static GLuint create() {
+    GLuint n = 0;
+    glCreateRenderbuffers(1, &n);
+    return n;
+  }
   static void destroy(GLuint n) { glDeleteRenderbuffers(1, &n); }
 };
 struct Program {
@@ -76,8 +92,7 @@ class GlTexture {
   GlTexture() = default;
   explicit GlTexture(GLenum target) : target_(target) { glCreateTextures(target, 1, &name_); }
   ~GlTexture() { reset(); }
-  GlTexture(GlTexture&& o) noexcept
-      : name_(std::exchange(o.name_, 0)), target_(o.target_) {}
+  GlTexture(GlTexture&& o) noexcept : name_(std::exchange(o.name_, 0)), target_(o.target_) {}
   GlTexture& operator=(GlTexture&& o) noexcept {
     if (this != &o) {
       reset();

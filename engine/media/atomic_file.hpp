@@ -18,8 +18,9 @@ namespace intent::engine {
 // Safe to call from several threads at once for different targets.
 void writeFileAtomically(const std::filesystem::path& target, std::string_view bytes);
 
-// For the application's main(): installs SIGINT/SIGTERM/SIGHUP handlers that remove the temporaries of writes in progress
-// and then terminate the process with the signal's default action. Call once, from main.
+// For the application's main(): installs SIGINT/SIGTERM/SIGHUP handlers that remove the temporaries
+// of writes in progress and then terminate the process with the signal's default action. Call once,
+// from main.
 void removeTemporariesOnInterrupt();
 
 }  // namespace intent::engine

@@ -16,9 +16,11 @@
 namespace intent::engine {
 
 std::vector<std::uint8_t> encodePng(const Image& image, PngEffort effort) {
-  if (image.width <= 0 || image.height <= 0 || image.rgb.size() != size_t(image.width) * image.height * 3)
+  if (image.width <= 0 || image.height <= 0 ||
+      image.rgb.size() != size_t(image.width) * image.height * 3)
     throw std::runtime_error("encodePng: image has no pixels or a wrong buffer size");
-  std::unique_ptr<spng_ctx, decltype(&spng_ctx_free)> ctx(spng_ctx_new(SPNG_CTX_ENCODER), spng_ctx_free);
+  std::unique_ptr<spng_ctx, decltype(&spng_ctx_free)> ctx(spng_ctx_new(SPNG_CTX_ENCODER),
+                                                          spng_ctx_free);
   if (!ctx) throw std::runtime_error("encodePng: out of memory");
   spng_set_option(ctx.get(), SPNG_ENCODE_TO_BUFFER, 1);
   if (effort == PngEffort::kFast) {
@@ -40,14 +42,16 @@ std::vector<std::uint8_t> encodePng(const Image& image, PngEffort effort) {
   size_t size = 0;
   void* data = spng_get_png_buffer(ctx.get(), &size, &error);
   if (data == nullptr) throw std::runtime_error(std::string("encodePng: ") + spng_strerror(error));
-  std::vector<std::uint8_t> bytes(static_cast<std::uint8_t*>(data), static_cast<std::uint8_t*>(data) + size);
+  std::vector<std::uint8_t> bytes(static_cast<std::uint8_t*>(data),
+                                  static_cast<std::uint8_t*>(data) + size);
   std::free(data);
   return bytes;
 }
 
 void writePng(const std::filesystem::path& path, const Image& image, PngEffort effort) {
   const std::vector<std::uint8_t> bytes = encodePng(image, effort);
-  writeFileAtomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+  writeFileAtomically(path,
+                      std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 Image readImage(const std::filesystem::path& path) {

@@ -16,7 +16,9 @@ struct Image {
   Image() = default;
   Image(int w, int h) : width(w), height(h), rgb(static_cast<size_t>(w) * h * 3, 0) {}
   std::uint8_t* pixel(int x, int y) { return &rgb[(static_cast<size_t>(y) * width + x) * 3]; }
-  const std::uint8_t* pixel(int x, int y) const { return &rgb[(static_cast<size_t>(y) * width + x) * 3]; }
+  const std::uint8_t* pixel(int x, int y) const {
+    return &rgb[(static_cast<size_t>(y) * width + x) * 3];
+  }
 };
 
 // PNG compression effort. kFast (zlib level 1, SUB filter) is ~20 ms at 720p here, kSmall
@@ -27,7 +29,8 @@ enum class PngEffort { kFast, kSmall };
 std::vector<std::uint8_t> encodePng(const Image& image, PngEffort effort = PngEffort::kFast);
 
 // encodePng + writeFileAtomically (engine/media/atomic_file.hpp).
-void writePng(const std::filesystem::path& path, const Image& image, PngEffort effort = PngEffort::kFast);
+void writePng(const std::filesystem::path& path, const Image& image,
+              PngEffort effort = PngEffort::kFast);
 
 // Reads a PNG (or any format stb_image reads) as RGB. Throws std::runtime_error.
 Image readImage(const std::filesystem::path& path);

@@ -33,11 +33,12 @@ Eigen::Matrix4f Camera::projection(float aspect) const {
   return m;
 }
 
-Camera frameBounds(const Eigen::AlignedBox3f& bounds, float aspect, const Eigen::Vector3f& direction,
-                   float vertical_fov_rad) {
+Camera frameBounds(const Eigen::AlignedBox3f& bounds, float aspect,
+                   const Eigen::Vector3f& direction, float vertical_fov_rad) {
   Camera camera;
   camera.vertical_fov_rad = vertical_fov_rad;
-  const Eigen::Vector3f centre = bounds.isEmpty() ? Eigen::Vector3f(Eigen::Vector3f::Zero()) : Eigen::Vector3f(bounds.center());
+  const Eigen::Vector3f centre = bounds.isEmpty() ? Eigen::Vector3f(Eigen::Vector3f::Zero())
+                                                  : Eigen::Vector3f(bounds.center());
   const float radius = bounds.isEmpty() ? 1.0f : std::max(0.5f * bounds.diagonal().norm(), 0.05f);
   // The narrower of the two fields of view decides the distance.
   const float horizontal = 2 * std::atan(std::tan(vertical_fov_rad / 2) * aspect);

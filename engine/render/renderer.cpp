@@ -51,9 +51,15 @@ class ShaderProgram {
   void set(const char* name, const Eigen::Matrix3f& m) {
     glProgramUniformMatrix3fv(id(), location(name), 1, GL_FALSE, m.data());
   }
-  void set(const char* name, const Eigen::Vector4f& v) { glProgramUniform4fv(id(), location(name), 1, v.data()); }
-  void set(const char* name, const Eigen::Vector3f& v) { glProgramUniform3fv(id(), location(name), 1, v.data()); }
-  void set(const char* name, const Eigen::Vector2f& v) { glProgramUniform2fv(id(), location(name), 1, v.data()); }
+  void set(const char* name, const Eigen::Vector4f& v) {
+    glProgramUniform4fv(id(), location(name), 1, v.data());
+  }
+  void set(const char* name, const Eigen::Vector3f& v) {
+    glProgramUniform3fv(id(), location(name), 1, v.data());
+  }
+  void set(const char* name, const Eigen::Vector2f& v) {
+    glProgramUniform2fv(id(), location(name), 1, v.data());
+  }
   void set(const char* name, float v) { glProgramUniform1f(id(), location(name), v); }
   void set(const char* name, int v) { glProgramUniform1i(id(), location(name), v); }
 
@@ -108,14 +114,15 @@ struct Renderer::Impl {
 };
 
 Renderer::Impl::Impl(const RenderSettings& s) : settings(s) {
-  if (settings.width <= 0 || settings.height <= 0 || settings.width > 16384 || settings.height > 16384)
-    throw GpuError("image size " + std::to_string(settings.width) + "x" + std::to_string(settings.height) +
-                   " is outside 1..16384");
+  if (settings.width <= 0 || settings.height <= 0 || settings.width > 16384 ||
+      settings.height > 16384)
+    throw GpuError("image size " + std::to_string(settings.width) + "x" +
+                   std::to_string(settings.height) + " is outside 1..16384");
   static_program = ShaderProgram(loadProgram("mesh.vert", "mesh.frag"));
   skinned_program = ShaderProgram(loadProgram("mesh.vert", "mesh.frag", "#define SKINNED 1\n"));
   static_depth = ShaderProgram(loadProgram("mesh.vert", "depth.frag", "#define DEPTH_ONLY 1\n"));
-  skinned_depth =
-      ShaderProgram(loadProgram("mesh.vert", "depth.frag", "#define DEPTH_ONLY 1\n#define SKINNED 1\n"));
+  skinned_depth = ShaderProgram(
+      loadProgram("mesh.vert", "depth.frag", "#define DEPTH_ONLY 1\n#define SKINNED 1\n"));
   ground_program = ShaderProgram(loadProgram("ground.vert", "ground.frag"));
   for (ShaderProgram* p : {&static_program, &skinned_program, &ground_program}) {
     p->set("u_base_texture", static_cast<int>(kBaseTextureUnit));
@@ -144,13 +151,16 @@ void Renderer::Impl::createTargets() {
   glNamedRenderbufferStorageMultisample(msaa_color.get(), samples, GL_SRGB8_ALPHA8, w, h);
   glNamedRenderbufferStorageMultisample(msaa_depth.get(), samples, GL_DEPTH_COMPONENT24, w, h);
   msaa_fbo = GlFramebuffer::create();
-  glNamedFramebufferRenderbuffer(msaa_fbo.get(), GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_color.get());
-  glNamedFramebufferRenderbuffer(msaa_fbo.get(), GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msaa_depth.get());
+  glNamedFramebufferRenderbuffer(msaa_fbo.get(), GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                                 msaa_color.get());
+  glNamedFramebufferRenderbuffer(msaa_fbo.get(), GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
+                                 msaa_depth.get());
 
   resolve_color = GlRenderbuffer::create();
   glNamedRenderbufferStorage(resolve_color.get(), GL_SRGB8_ALPHA8, w, h);
   resolve_fbo = GlFramebuffer::create();
-  glNamedFramebufferRenderbuffer(resolve_fbo.get(), GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolve_color.get());
+  glNamedFramebufferRenderbuffer(resolve_fbo.get(), GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                                 resolve_color.get());
 
   const int s = settings.shadow_map_size;
   shadow_map = GlTexture(GL_TEXTURE_2D);
@@ -175,7 +185,8 @@ void Renderer::Impl::createTargets() {
 
 GlTexture Renderer::Impl::uploadTexture(const TextureImage& image) {
   GlTexture texture(GL_TEXTURE_2D);
-  const int levels = 1 + static_cast<int>(std::floor(std::log2(std::max(image.width, image.height))));
+  const int levels =
+      1 + static_cast<int>(std::floor(std::log2(std::max(image.width, image.height))));
   glTextureStorage2D(texture.get(), levels, GL_SRGB8_ALPHA8, image.width, image.height);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   glTextureSubImage2D(texture.get(), 0, 0, 0, image.width, image.height, GL_RGBA, GL_UNSIGNED_BYTE,
@@ -208,9 +219,11 @@ GpuMesh Renderer::Impl::uploadMesh(const Mesh& mesh) {
   out.index_count = static_cast<GLsizei>(mesh.indices.size());
   out.vertices = GlBuffer::create();
   out.indices = GlBuffer::create();
-  glNamedBufferStorage(out.vertices.get(), static_cast<GLsizeiptr>(vertices.size() * sizeof(GpuVertex)),
+  glNamedBufferStorage(out.vertices.get(),
+                       static_cast<GLsizeiptr>(vertices.size() * sizeof(GpuVertex)),
                        vertices.data(), 0);
-  glNamedBufferStorage(out.indices.get(), static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint32_t)),
+  glNamedBufferStorage(out.indices.get(),
+                       static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint32_t)),
                        mesh.indices.data(), 0);
   out.vao = GlVertexArray::create();
   const GLuint vao = out.vao.get();
@@ -228,7 +241,8 @@ GpuMesh Renderer::Impl::uploadMesh(const Mesh& mesh) {
   return out;
 }
 
-void Renderer::Impl::drawMeshes(const Scene& scene, bool depth_only, const Eigen::Matrix4f& clip_from_world,
+void Renderer::Impl::drawMeshes(const Scene& scene, bool depth_only,
+                                const Eigen::Matrix4f& clip_from_world,
                                 const Eigen::Matrix4f& light_clip_from_world) {
   ShaderProgram& static_p = depth_only ? static_depth : static_program;
   ShaderProgram& skinned_p = depth_only ? skinned_depth : skinned_program;
@@ -249,27 +263,33 @@ void Renderer::Impl::drawMeshes(const Scene& scene, bool depth_only, const Eigen
       glUseProgram(program.id());
       if (mesh.skin >= 0) {
         const auto joints = skinMatrices(model.cpu.skins[static_cast<size_t>(mesh.skin)], *nodes);
-        glNamedBufferData(joint_buffer.get(), static_cast<GLsizeiptr>(joints.size() * sizeof(Eigen::Matrix4f)),
+        glNamedBufferData(joint_buffer.get(),
+                          static_cast<GLsizeiptr>(joints.size() * sizeof(Eigen::Matrix4f)),
                           joints.data(), GL_STREAM_DRAW);
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kJointBinding, joint_buffer.get());
       }
       // Skinned vertices arrive in model space; static ones in their node's space.
       const Eigen::Matrix4f world_from_mesh =
           mesh.skin >= 0 ? instance.world_from_model.matrix()
-                         : Eigen::Matrix4f(instance.world_from_model.matrix() * (*nodes)[static_cast<size_t>(mesh.node)].matrix());
+                         : Eigen::Matrix4f(instance.world_from_model.matrix() *
+                                           (*nodes)[static_cast<size_t>(mesh.node)].matrix());
       program.set("u_world_from_mesh", world_from_mesh);
       if (!depth_only)
-        program.set("u_normal_from_mesh", Eigen::Matrix3f(world_from_mesh.topLeftCorner<3, 3>().inverse().transpose()));
+        program.set("u_normal_from_mesh",
+                    Eigen::Matrix3f(world_from_mesh.topLeftCorner<3, 3>().inverse().transpose()));
       if (!depth_only) {
         Material material;
         if (mesh.material >= 0 && mesh.material < static_cast<int>(model.cpu.materials.size()))
           material = model.cpu.materials[static_cast<size_t>(mesh.material)];
-        program.set("u_base_color", Eigen::Vector4f(material.base_color.cwiseProduct(instance.tint)));
+        program.set("u_base_color",
+                    Eigen::Vector4f(material.base_color.cwiseProduct(instance.tint)));
         program.set("u_roughness", material.roughness);
-        const bool textured = material.texture >= 0 && material.texture < static_cast<int>(model.textures.size());
+        const bool textured =
+            material.texture >= 0 && material.texture < static_cast<int>(model.textures.size());
         program.set("u_textured", textured ? 1 : 0);
         glBindTextureUnit(kBaseTextureUnit,
-                          textured ? model.textures[static_cast<size_t>(material.texture)].get() : white_texture.get());
+                          textured ? model.textures[static_cast<size_t>(material.texture)].get()
+                                   : white_texture.get());
       }
       glBindVertexArray(mesh.vao.get());
       glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
@@ -283,23 +303,27 @@ Renderer::~Renderer() = default;
 ModelHandle Renderer::upload(const Model& model) {
   auto gpu = std::make_unique<GpuModel>();
   gpu->cpu = model;
-  for (const TextureImage& image : model.textures) gpu->textures.push_back(impl_->uploadTexture(image));
+  for (const TextureImage& image : model.textures)
+    gpu->textures.push_back(impl_->uploadTexture(image));
   for (const Mesh& mesh : model.meshes) gpu->meshes.push_back(impl_->uploadMesh(mesh));
   checkGl("model upload");
   impl_->models.push_back(std::move(gpu));
   return static_cast<ModelHandle>(impl_->models.size() - 1);
 }
 
-const Model& Renderer::model(ModelHandle handle) const { return impl_->models.at(static_cast<size_t>(handle))->cpu; }
+const Model& Renderer::model(ModelHandle handle) const {
+  return impl_->models.at(static_cast<size_t>(handle))->cpu;
+}
 
 Eigen::AlignedBox3f Renderer::bounds(const Scene& scene) const {
   Eigen::AlignedBox3f box;
   for (const SceneInstance& instance : scene.instances) {
     const Model& m = model(instance.model);
-    const auto local = modelBounds(m, instance.node_transforms.empty() ? Pose(m).worldTransforms()
-                                                                       : instance.node_transforms);
+    const auto local = modelBounds(
+        m, instance.node_transforms.empty() ? Pose(m).worldTransforms() : instance.node_transforms);
     for (int corner = 0; corner < 8; ++corner)
-      box.extend(instance.world_from_model * local.corner(static_cast<Eigen::AlignedBox3f::CornerType>(corner)));
+      box.extend(instance.world_from_model *
+                 local.corner(static_cast<Eigen::AlignedBox3f::CornerType>(corner)));
   }
   return box;
 }
@@ -312,7 +336,8 @@ Image Renderer::render(const Scene& scene, const Camera& camera) {
 
   // Fit the light's orthographic frustum around the scene and the shadows it casts on the ground.
   Eigen::AlignedBox3f box = bounds(scene);
-  if (box.isEmpty()) box = Eigen::AlignedBox3f(Eigen::Vector3f(-1, -1, 0), Eigen::Vector3f(1, 1, 1));
+  if (box.isEmpty())
+    box = Eigen::AlignedBox3f(Eigen::Vector3f(-1, -1, 0), Eigen::Vector3f(1, 1, 1));
   Eigen::AlignedBox3f shadow_box = box;
   if (s.ground && light_to.z() > 0.05f) {
     for (int c = 0; c < 8; ++c) {
@@ -352,7 +377,8 @@ Image Renderer::render(const Scene& scene, const Camera& camera) {
   glClearColor(s.background.x(), s.background.y(), s.background.z(), 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glBindTextureUnit(kShadowUnit, r.shadow_map.get());
-  const Eigen::Vector2f texel = Eigen::Vector2f::Constant(1.0f / static_cast<float>(s.shadow_map_size));
+  const Eigen::Vector2f texel =
+      Eigen::Vector2f::Constant(1.0f / static_cast<float>(s.shadow_map_size));
   for (ShaderProgram* p : {&r.static_program, &r.skinned_program, &r.ground_program}) {
     p->set("u_light_to", light_to);
     p->set("u_light_intensity", s.key_light_intensity);
@@ -381,8 +407,8 @@ Image Renderer::render(const Scene& scene, const Camera& camera) {
 
   // Pass 3: resolve the samples (in linear space: FRAMEBUFFER_SRGB is on) and read back.
   const auto read_start = Clock::now();
-  glBlitNamedFramebuffer(r.msaa_fbo.get(), r.resolve_fbo.get(), 0, 0, s.width, s.height, 0, 0, s.width,
-                         s.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBlitNamedFramebuffer(r.msaa_fbo.get(), r.resolve_fbo.get(), 0, 0, s.width, s.height, 0, 0,
+                         s.width, s.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   glDisable(GL_FRAMEBUFFER_SRGB);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, r.resolve_fbo.get());
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
@@ -393,17 +419,22 @@ Image Renderer::render(const Scene& scene, const Camera& camera) {
   Image image(s.width, s.height);
   const size_t row = static_cast<size_t>(s.width) * 3;
   for (int y = 0; y < s.height; ++y)
-    std::memcpy(&image.rgb[static_cast<size_t>(y) * row], &flipped.rgb[static_cast<size_t>(s.height - 1 - y) * row], row);
+    std::memcpy(&image.rgb[static_cast<size_t>(y) * row],
+                &flipped.rgb[static_cast<size_t>(s.height - 1 - y) * row], row);
   r.timings.readback_s = secondsSince(read_start);
   return image;
 }
 
-const RenderSettings& Renderer::settings() const { return impl_->settings; }
-const RenderTimings& Renderer::lastTimings() const { return impl_->timings; }
+const RenderSettings& Renderer::settings() const {
+  return impl_->settings;
+}
+const RenderTimings& Renderer::lastTimings() const {
+  return impl_->timings;
+}
 
 std::string Renderer::description() const {
-  return impl_->context.platform() + ": " + impl_->context.renderer() + ", " + impl_->context.version() +
-         ", " + std::to_string(impl_->samples) + "x MSAA";
+  return impl_->context.platform() + ": " + impl_->context.renderer() + ", " +
+         impl_->context.version() + ", " + std::to_string(impl_->samples) + "x MSAA";
 }
 
 }  // namespace intent::engine

@@ -22,14 +22,14 @@ namespace intent::engine {
 
 // Fixed settings of a Renderer (sokol-style: the defaults are the shot defaults).
 struct RenderSettings {
-  int width = 1280;                  // [px]
-  int height = 720;                  // [px]
-  int msaa_samples = 4;              // clamped to what the driver offers; 1 = off
-  int shadow_map_size = 2048;        // [texels] per side
+  int width = 1280;            // [px]
+  int height = 720;            // [px]
+  int msaa_samples = 4;        // clamped to what the driver offers; 1 = off
+  int shadow_map_size = 2048;  // [texels] per side
   Eigen::Vector3f key_light_from{-0.45f, -0.75f, 1.1f};  // direction towards the key light
   float key_light_intensity = 2.0f;
-  bool ground = true;                // draw the ground plane
-  float ground_height_m = 0.0f;      // z of the ground plane
+  bool ground = true;                               // draw the ground plane
+  float ground_height_m = 0.0f;                     // z of the ground plane
   Eigen::Vector3f background{0.60f, 0.64f, 0.70f};  // linear RGB behind everything
 };
 

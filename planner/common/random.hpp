@@ -23,7 +23,8 @@ class Random {
     if (span == 0) return static_cast<std::int64_t>(engine_());  // full 64-bit range
     const std::uint64_t limit = UINT64_MAX - UINT64_MAX % span;
     std::uint64_t draw;
-    do draw = engine_(); while (draw >= limit);
+    do draw = engine_();
+    while (draw >= limit);
     return lo + static_cast<std::int64_t>(draw % span);
   }
   // Standard normal by Box-Muller (portable, unlike std::normal_distribution).

@@ -43,7 +43,9 @@ double cpuSeconds() {
          1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
 }
 
-double seconds(Clock::time_point a) { return std::chrono::duration<double>(Clock::now() - a).count(); }
+double seconds(Clock::time_point a) {
+  return std::chrono::duration<double>(Clock::now() - a).count();
+}
 
 // A ~50k-triangle reference scene: a table-like slab, 11 spheres, cylinders, and a skinned
 // tube posed per frame (so skinning runs every frame, as it will for a character).
@@ -65,13 +67,16 @@ ReferenceScene buildScene(Renderer& renderer) {
   for (int i = 0; i < 11; ++i) {
     Mesh s = makeSphere(0.07f + 0.01f * static_cast<float>(i % 3), 64);  // 4096 triangles each
     const float a = 2 * std::numbers::pi_v<float> * static_cast<float>(i) / 11;
-    for (auto& p : s.positions) p += Eigen::Vector3f(0.4f * std::cos(a), 0.25f * std::sin(a), 0.85f);
+    for (auto& p : s.positions)
+      p += Eigen::Vector3f(0.4f * std::cos(a), 0.25f * std::sin(a), 0.85f);
     meshes.push_back(s);
-    colors.emplace_back(0.2f + 0.06f * static_cast<float>(i), 0.3f, 0.7f - 0.05f * static_cast<float>(i));
+    colors.emplace_back(0.2f + 0.06f * static_cast<float>(i), 0.3f,
+                        0.7f - 0.05f * static_cast<float>(i));
   }
   for (int i = 0; i < 4; ++i) {
     Mesh leg = makeCylinder(0.03f, 0.7f, 48);
-    for (auto& p : leg.positions) p += Eigen::Vector3f(i % 2 ? 0.55f : -0.55f, i / 2 ? 0.35f : -0.35f, 0);
+    for (auto& p : leg.positions)
+      p += Eigen::Vector3f(i % 2 ? 0.55f : -0.55f, i / 2 ? 0.35f : -0.35f, 0);
     meshes.push_back(leg);
     colors.emplace_back(0.3f, 0.3f, 0.32f);
   }
@@ -81,7 +86,8 @@ ReferenceScene buildScene(Renderer& renderer) {
   r.tube = makeSkinnedTube(0.05f, 0.7f, 48, 48);
   r.triangles += r.tube.triangleCount();
   r.tube_instance = static_cast<int>(r.scene.instances.size());
-  r.scene.instances.push_back({renderer.upload(r.tube), Eigen::Affine3f(Eigen::Translation3f(0.9f, 0, 0)), {}});
+  r.scene.instances.push_back(
+      {renderer.upload(r.tube), Eigen::Affine3f(Eigen::Translation3f(0.9f, 0, 0)), {}});
   return r;
 }
 
@@ -92,13 +98,20 @@ int main(int argc, char** argv) {
   bool ground = true;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
-    if (arg == "--frames" && i + 1 < argc) frames = std::atoi(argv[++i]);
-    else if (arg == "--size" && i + 1 < argc) std::sscanf(argv[++i], "%dx%d", &width, &height);
-    else if (arg == "--msaa" && i + 1 < argc) msaa = std::atoi(argv[++i]);
-    else if (arg == "--shadow-map" && i + 1 < argc) shadow_map = std::atoi(argv[++i]);
-    else if (arg == "--no-ground") ground = false;
+    if (arg == "--frames" && i + 1 < argc)
+      frames = std::atoi(argv[++i]);
+    else if (arg == "--size" && i + 1 < argc)
+      std::sscanf(argv[++i], "%dx%d", &width, &height);
+    else if (arg == "--msaa" && i + 1 < argc)
+      msaa = std::atoi(argv[++i]);
+    else if (arg == "--shadow-map" && i + 1 < argc)
+      shadow_map = std::atoi(argv[++i]);
+    else if (arg == "--no-ground")
+      ground = false;
     else {
-      std::fprintf(stderr, "usage: bench_render [--frames N] [--size WxH] [--msaa N] [--shadow-map N] [--no-ground]\n");
+      std::fprintf(stderr,
+                   "usage: bench_render [--frames N] [--size WxH] [--msaa N] [--shadow-map N] "
+                   "[--no-ground]\n");
       return 2;
     }
   }
@@ -124,8 +137,10 @@ int main(int argc, char** argv) {
     FrameWriter writer;
     for (int f = 0; f < frames; ++f) {
       Pose pose(ref.tube);
-      pose.setLocalRotation(2, Eigen::Quaternionf(Eigen::AngleAxisf(0.05f * static_cast<float>(f), Eigen::Vector3f::UnitX())));
-      ref.scene.instances[static_cast<size_t>(ref.tube_instance)].node_transforms = pose.worldTransforms();
+      pose.setLocalRotation(2, Eigen::Quaternionf(Eigen::AngleAxisf(0.05f * static_cast<float>(f),
+                                                                    Eigen::Vector3f::UnitX())));
+      ref.scene.instances[static_cast<size_t>(ref.tube_instance)].node_transforms =
+          pose.worldTransforms();
       Image image = renderer.render(ref.scene, camera);
       draw.push_back(renderer.lastTimings().draw_s);
       readback.push_back(renderer.lastTimings().readback_s);
@@ -139,10 +154,12 @@ int main(int argc, char** argv) {
     const double cpu = cpuSeconds() - cpu_start;
     std::printf(
         "{\"bench\":\"render\",\"case\":\"frame\",\"renderer\":\"%s\",\"width\":%d,\"height\":%d,"
-        "\"msaa\":%d,\"shadow_map\":%d,\"ground\":%s,\"triangles\":%zu,\"frames\":%d,\"fps\":%.2f,\"draw_ms_median\":%.2f,\"readback_ms_median\":%.2f,"
+        "\"msaa\":%d,\"shadow_map\":%d,\"ground\":%s,\"triangles\":%zu,\"frames\":%d,\"fps\":%.2f,"
+        "\"draw_ms_median\":%.2f,\"readback_ms_median\":%.2f,"
         "\"encode_ms_mean\":%.2f,\"cpu_ms_per_frame\":%.2f}\n",
-        renderer.description().c_str(), width, height, msaa, shadow_map, ground ? "true" : "false", ref.triangles, frames, frames / total, 1e3 * median(draw),
-        1e3 * median(readback), 1e3 * writer.busySeconds() / frames, 1e3 * cpu / frames);
+        renderer.description().c_str(), width, height, msaa, shadow_map, ground ? "true" : "false",
+        ref.triangles, frames, frames / total, 1e3 * median(draw), 1e3 * median(readback),
+        1e3 * writer.busySeconds() / frames, 1e3 * cpu / frames);
   }
 
   // Encoders on the same pixels, one thread each, several repetitions.
@@ -163,17 +180,19 @@ int main(int argc, char** argv) {
     stbi_write_png_to_func(
         [](void* context, void* data, int size) {
           auto* bytes = static_cast<std::vector<unsigned char>*>(context);
-          bytes->insert(bytes->end(), static_cast<unsigned char*>(data), static_cast<unsigned char*>(data) + size);
+          bytes->insert(bytes->end(), static_cast<unsigned char*>(data),
+                        static_cast<unsigned char*>(data) + size);
         },
         &png, width, height, 3, last.rgb.data(), width * 3);
     return png.size();
   });
   std::printf(
       "{\"bench\":\"render\",\"case\":\"encode\",\"width\":%d,\"height\":%d,\"spng_fast_ms\":%.2f,"
-      "\"spng_fast_bytes\":%zu,\"spng_small_ms\":%.2f,\"spng_small_bytes\":%zu,\"stb_ms\":%.2f,\"stb_bytes\":%zu,"
+      "\"spng_fast_bytes\":%zu,\"spng_small_ms\":%.2f,\"spng_small_bytes\":%zu,\"stb_ms\":%.2f,"
+      "\"stb_bytes\":%zu,"
       "\"stb_over_spng_fast\":%.2f}\n",
-      width, height, 1e3 * spng_fast.first, spng_fast.second, 1e3 * spng_small.first, spng_small.second,
-      1e3 * stb.first, stb.second, stb.first / spng_fast.first);
+      width, height, 1e3 * spng_fast.first, spng_fast.second, 1e3 * spng_small.first,
+      spng_small.second, 1e3 * stb.first, stb.second, stb.first / spng_fast.first);
   std::filesystem::remove_all(out);
   return 0;
 }

@@ -37,13 +37,16 @@ TEST(Camera, ProjectionMapsNearAndFarToTheDepthRange) {
 }
 
 TEST(Camera, DefaultFramingKeepsTheWholeBoxInView) {
-  const Eigen::AlignedBox3f box(Eigen::Vector3f(-0.3f, -0.8f, 0), Eigen::Vector3f(1.4f, 0.6f, 1.8f));
+  const Eigen::AlignedBox3f box(Eigen::Vector3f(-0.3f, -0.8f, 0),
+                                Eigen::Vector3f(1.4f, 0.6f, 1.8f));
   for (const float aspect : {16.0f / 9.0f, 1.0f, 0.5f}) {
     const Camera camera = frameBounds(box, aspect);
     const Eigen::Matrix4f clip = camera.projection(aspect) * camera.view();
     for (int c = 0; c < 8; ++c) {
-      const Eigen::Vector3f ndc = toNdc(clip, box.corner(static_cast<Eigen::AlignedBox3f::CornerType>(c)));
-      EXPECT_LE(ndc.head<2>().cwiseAbs().maxCoeff(), 1.0f) << "aspect " << aspect << " corner " << c;
+      const Eigen::Vector3f ndc =
+          toNdc(clip, box.corner(static_cast<Eigen::AlignedBox3f::CornerType>(c)));
+      EXPECT_LE(ndc.head<2>().cwiseAbs().maxCoeff(), 1.0f)
+          << "aspect " << aspect << " corner " << c;
       EXPECT_GT(ndc.z(), -1.0f);
       EXPECT_LT(ndc.z(), 1.0f);
     }

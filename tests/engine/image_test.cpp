@@ -9,7 +9,8 @@ namespace intent::engine {
 namespace {
 
 std::filesystem::path freshDir(const std::string& name) {
-  auto dir = std::filesystem::temp_directory_path() / ("intent_image_test_" + std::to_string(::getpid())) / name;
+  auto dir = std::filesystem::temp_directory_path() /
+             ("intent_image_test_" + std::to_string(::getpid())) / name;
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
@@ -55,10 +56,12 @@ TEST(FrameWriter, WritesEveryQueuedFrame) {
   const auto dir = freshDir("writer");
   {
     FrameWriter writer(PngEffort::kFast, 2);
-    for (int i = 1; i <= 6; ++i) writer.push(dir / ("f." + std::to_string(i) + ".png"), gradient(32, 16));
+    for (int i = 1; i <= 6; ++i)
+      writer.push(dir / ("f." + std::to_string(i) + ".png"), gradient(32, 16));
     writer.finish();
   }
-  for (int i = 1; i <= 6; ++i) EXPECT_EQ(readImage(dir / ("f." + std::to_string(i) + ".png")).rgb, gradient(32, 16).rgb);
+  for (int i = 1; i <= 6; ++i)
+    EXPECT_EQ(readImage(dir / ("f." + std::to_string(i) + ".png")).rgb, gradient(32, 16).rgb);
 }
 
 TEST(FrameWriter, ReportsAWriteError) {

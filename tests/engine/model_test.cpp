@@ -14,7 +14,8 @@ namespace intent::engine {
 namespace {
 
 std::filesystem::path tempDir() {
-  auto dir = std::filesystem::temp_directory_path() / ("intent_model_test_" + std::to_string(::getpid()));
+  auto dir =
+      std::filesystem::temp_directory_path() / ("intent_model_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   return dir;
 }
@@ -24,7 +25,8 @@ std::string base64(const std::string& bytes) {
   std::string out;
   size_t i = 0;
   for (; i + 2 < bytes.size(); i += 3) {
-    const unsigned v = (unsigned char)bytes[i] << 16 | (unsigned char)bytes[i + 1] << 8 | (unsigned char)bytes[i + 2];
+    const unsigned v = (unsigned char)bytes[i] << 16 | (unsigned char)bytes[i + 1] << 8 |
+                       (unsigned char)bytes[i + 2];
     out += {table[v >> 18], table[(v >> 12) & 63], table[(v >> 6) & 63], table[v & 63]};
   }
   if (i + 1 == bytes.size()) {
@@ -47,11 +49,11 @@ void append(std::string& buffer, const std::vector<T>& values) {
 // matrices are the inverses of the joints' bind-time globals: translate (0,-1,0) and (0,-2,0).
 std::filesystem::path writeTwoJointGltf() {
   std::string buffer;
-  append<float>(buffer, {0, 1, 0, 0.1f, 1.5f, 0, 0, 2, 0});                       // positions, 36 B
-  append<std::uint16_t>(buffer, {0, 0, 0, 0, 0, 1, 0, 0, 1, 0, 0, 0});              // joints, 24 B
-  append<float>(buffer, {1, 0, 0, 0, 0.5f, 0.5f, 0, 0, 1, 0, 0, 0});                // weights, 48 B
-  append<float>(buffer, {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, -1, 0, 1,           // IBM j0
-                         1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, -2, 0, 1});         // IBM j1, 128 B
+  append<float>(buffer, {0, 1, 0, 0.1f, 1.5f, 0, 0, 2, 0});                  // positions, 36 B
+  append<std::uint16_t>(buffer, {0, 0, 0, 0, 0, 1, 0, 0, 1, 0, 0, 0});       // joints, 24 B
+  append<float>(buffer, {1, 0, 0, 0, 0.5f, 0.5f, 0, 0, 1, 0, 0, 0});         // weights, 48 B
+  append<float>(buffer, {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, -1, 0, 1,    // IBM j0
+                         1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, -2, 0, 1});  // IBM j1, 128 B
   const std::string json = R"({
   "asset": {"version": "2.0"},
   "scene": 0, "scenes": [{"nodes": [0]}],
@@ -63,7 +65,8 @@ std::filesystem::path writeTwoJointGltf() {
   ],
   "skins": [{"joints": [1, 2], "inverseBindMatrices": 3}],
   "meshes": [{"name": "strip", "primitives": [{"attributes": {"POSITION": 0, "JOINTS_0": 1, "WEIGHTS_0": 2}}]}],
-  "buffers": [{"byteLength": 236, "uri": "data:application/octet-stream;base64,)" + base64(buffer) + R"("}],
+  "buffers": [{"byteLength": 236, "uri": "data:application/octet-stream;base64,)" +
+                           base64(buffer) + R"("}],
   "bufferViews": [
     {"buffer": 0, "byteOffset": 0, "byteLength": 36},
     {"buffer": 0, "byteOffset": 36, "byteLength": 24},
@@ -89,7 +92,8 @@ TEST(ModelImport, SkeletonComesFromTheNodeGraph) {
   const int j0 = *model.findNode("j0"), j1 = *model.findNode("j1");
   EXPECT_EQ(model.nodes[static_cast<size_t>(j1)].parent, j0);
   // Parents are stored before children.
-  for (size_t i = 0; i < model.nodes.size(); ++i) EXPECT_LT(model.nodes[i].parent, static_cast<int>(i));
+  for (size_t i = 0; i < model.nodes.size(); ++i)
+    EXPECT_LT(model.nodes[i].parent, static_cast<int>(i));
 }
 
 TEST(ModelImport, InverseBindMatricesMatchTheHandComputedCase) {
@@ -103,7 +107,8 @@ TEST(ModelImport, InverseBindMatricesMatchTheHandComputedCase) {
   for (size_t j = 0; j < 2; ++j) {
     const std::string& name = model.nodes[static_cast<size_t>(skin.joints[j])].name;
     const Eigen::Matrix4f& expected = name == "j0" ? ibm0 : ibm1;
-    EXPECT_TRUE(skin.inverse_bind[j].isApprox(expected, 1e-6f)) << name << "\n" << skin.inverse_bind[j];
+    EXPECT_TRUE(skin.inverse_bind[j].isApprox(expected, 1e-6f)) << name << "\n"
+                                                                << skin.inverse_bind[j];
   }
 }
 
@@ -137,7 +142,8 @@ TEST(ModelImport, ThirdPartyRigFromMinetest) {
   const Model model = loadModel(file);
   for (const char* bone : {"Body", "Head", "Arm_Left", "Arm_Right", "Leg_Left", "Leg_Right"})
     EXPECT_TRUE(model.findNode(bone)) << bone;
-  EXPECT_EQ(model.nodes[static_cast<size_t>(*model.findNode("Head"))].parent, *model.findNode("Body"));
+  EXPECT_EQ(model.nodes[static_cast<size_t>(*model.findNode("Head"))].parent,
+            *model.findNode("Body"));
   ASSERT_EQ(model.skins.size(), 1u);
   EXPECT_EQ(model.skins[0].joints.size(), 6u);
   EXPECT_GT(model.triangleCount(), 50u);

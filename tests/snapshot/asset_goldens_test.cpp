@@ -147,7 +147,8 @@ TEST(AssetGolden, RobotStandingVertically) {
     scene.instances.push_back(inst);
   }
   EXPECT_TRUE(snapshot::matchesGolden(
-      renderer().render(scene, camera({2.4f, -1.8f, 1.4f}, {0, 0, 0.85f}, 45)), "assets/robot_vertical"));
+      renderer().render(scene, camera({2.4f, -1.8f, 1.4f}, {0, 0, 0.85f}, 45)),
+      "assets/robot_vertical"));
 }
 
 TEST(AssetGolden, PropsOnTheTable) {
@@ -159,7 +160,8 @@ TEST(AssetGolden, PropsOnTheTable) {
   scene.instances.push_back(prop("bar.glb", {-0.3f, 0.1f, top}, 90));
   scene.instances.push_back(prop("mug.glb", {0.25f, 0.35f, top}, 30));
   EXPECT_TRUE(snapshot::matchesGolden(
-      renderer().render(scene, camera({1.3f, -1.1f, 1.45f}, {0, 0, 0.72f}, 40)), "assets/props_on_table"));
+      renderer().render(scene, camera({1.3f, -1.1f, 1.45f}, {0, 0, 0.72f}, 40)),
+      "assets/props_on_table"));
 }
 
 // The first frame of each shipped task, through the app's own scene assembly.

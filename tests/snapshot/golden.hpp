@@ -36,7 +36,8 @@ struct Comparison {
   int max_difference = 255;
 };
 
-inline Comparison compareImages(const engine::Image& actual, const engine::Image& expected, int threshold) {
+inline Comparison compareImages(const engine::Image& actual, const engine::Image& expected,
+                                int threshold) {
   Comparison c;
   c.same_size = actual.width == expected.width && actual.height == expected.height;
   if (!c.same_size) return c;
@@ -44,11 +45,13 @@ inline Comparison compareImages(const engine::Image& actual, const engine::Image
   const size_t pixels = static_cast<size_t>(actual.width) * actual.height;
   for (size_t i = 0; i < pixels; ++i) {
     int worst = 0;
-    for (int k = 0; k < 3; ++k) worst = std::max(worst, std::abs(int(actual.rgb[3 * i + k]) - int(expected.rgb[3 * i + k])));
+    for (int k = 0; k < 3; ++k)
+      worst = std::max(worst, std::abs(int(actual.rgb[3 * i + k]) - int(expected.rgb[3 * i + k])));
     c.max_difference = std::max(c.max_difference, worst);
     if (worst > threshold) ++c.differing_pixels;
   }
-  c.differing_fraction = pixels ? static_cast<double>(c.differing_pixels) / static_cast<double>(pixels) : 0.0;
+  c.differing_fraction =
+      pixels ? static_cast<double>(c.differing_pixels) / static_cast<double>(pixels) : 0.0;
   return c;
 }
 
@@ -57,7 +60,8 @@ inline bool passes(const Comparison& c, const Tolerance& t) {
 }
 
 // Differing pixels in red over a dimmed greyscale copy of `actual`.
-inline engine::Image diffImage(const engine::Image& actual, const engine::Image& expected, int threshold) {
+inline engine::Image diffImage(const engine::Image& actual, const engine::Image& expected,
+                               int threshold) {
   engine::Image out(actual.width, actual.height);
   for (int y = 0; y < actual.height; ++y)
     for (int x = 0; x < actual.width; ++x) {
@@ -83,33 +87,40 @@ inline std::filesystem::path goldenPath(const std::string& name) {
 }
 
 // Compares `actual` with the golden called `name` (or writes it in update mode).
-inline ::testing::AssertionResult matchesGolden(const engine::Image& actual, const std::string& name,
+inline ::testing::AssertionResult matchesGolden(const engine::Image& actual,
+                                                const std::string& name,
                                                 const Tolerance& tolerance = {}) {
   const auto golden = goldenPath(name);
   const std::string file_name = golden.stem().string();
-  if (const char* update = std::getenv("INTENT_UPDATE_GOLDENS"); update && std::string(update) == "1") {
+  if (const char* update = std::getenv("INTENT_UPDATE_GOLDENS");
+      update && std::string(update) == "1") {
     std::filesystem::create_directories(golden.parent_path());
     engine::writePng(golden, actual, engine::PngEffort::kSmall);
     return ::testing::AssertionSuccess() << "updated " << golden;
   }
   if (!std::filesystem::exists(golden))
-    return ::testing::AssertionFailure() << "no golden " << golden
-                                         << "; create it with INTENT_UPDATE_GOLDENS=1 ctest -L snapshot";
+    return ::testing::AssertionFailure()
+           << "no golden " << golden
+           << "; create it with INTENT_UPDATE_GOLDENS=1 ctest -L snapshot";
   const engine::Image expected = engine::readImage(golden);
   const Comparison c = compareImages(actual, expected, tolerance.max_channel_difference);
   if (passes(c, tolerance)) return ::testing::AssertionSuccess();
   const auto out_dir = std::filesystem::current_path() / "snapshot-failures";
   std::filesystem::create_directories(out_dir);
   engine::writePng(out_dir / (file_name + ".actual.png"), actual);
-  if (c.same_size) engine::writePng(out_dir / (file_name + ".diff.png"), diffImage(actual, expected, tolerance.max_channel_difference));
+  if (c.same_size)
+    engine::writePng(out_dir / (file_name + ".diff.png"),
+                     diffImage(actual, expected, tolerance.max_channel_difference));
   auto failure = ::testing::AssertionFailure();
   if (!c.same_size)
-    return failure << name << ": size " << actual.width << "x" << actual.height << " but the golden is "
-                   << expected.width << "x" << expected.height << "; actual written to " << out_dir;
-  return failure << name << ": " << c.differing_pixels << " pixels (" << 100.0 * c.differing_fraction
-                 << "%) differ by more than " << tolerance.max_channel_difference << " (allowed "
-                 << 100.0 * tolerance.max_differing_fraction << "%), max difference " << c.max_difference
-                 << "; actual and diff written to " << out_dir;
+    return failure << name << ": size " << actual.width << "x" << actual.height
+                   << " but the golden is " << expected.width << "x" << expected.height
+                   << "; actual written to " << out_dir;
+  return failure << name << ": " << c.differing_pixels << " pixels ("
+                 << 100.0 * c.differing_fraction << "%) differ by more than "
+                 << tolerance.max_channel_difference << " (allowed "
+                 << 100.0 * tolerance.max_differing_fraction << "%), max difference "
+                 << c.max_difference << "; actual and diff written to " << out_dir;
 }
 
 // Snapshot size: small enough to keep goldens and test time small, large enough to see detail.

@@ -10,7 +10,8 @@
 namespace intent::snapshot {
 namespace {
 
-const std::filesystem::path kModels = "/usr/share/games/minetest/games/minetest_game/mods/player_api/models";
+const std::filesystem::path kModels =
+    "/usr/share/games/minetest/games/minetest_game/mods/player_api/models";
 
 TEST(Snapshot, MinetestCharacterPosed) {
   engine::ImportOptions options;
@@ -40,7 +41,8 @@ TEST(Snapshot, MinetestCharacterPosed) {
   engine::Scene scene;
   scene.instances.push_back({handle, Eigen::Affine3f::Identity(), pose.worldTransforms()});
   const float aspect = 640.0f / 360.0f;
-  const engine::Camera camera = engine::frameBounds(renderer.bounds(scene), aspect, Eigen::Vector3f(1.1f, 1.6f, 0.6f));
+  const engine::Camera camera =
+      engine::frameBounds(renderer.bounds(scene), aspect, Eigen::Vector3f(1.1f, 1.6f, 0.6f));
   EXPECT_TRUE(matchesGolden(renderer.render(scene, camera), "minetest_character_posed"));
 }
 

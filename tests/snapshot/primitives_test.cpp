@@ -16,13 +16,17 @@ using engine::Scene;
 Scene primitiveScene(engine::Renderer& renderer, float sphere_shift = 0.0f) {
   static engine::ModelHandle box = -1, sphere = -1, cylinder = -1;
   if (box < 0) {
-    box = renderer.upload(engine::makeModel({engine::makeBox({0.6f, 0.4f, 0.3f})}, {{0.70f, 0.18f, 0.12f}}, "box"));
-    sphere = renderer.upload(engine::makeModel({engine::makeSphere(0.2f, 48)}, {{0.15f, 0.35f, 0.75f}}, "sphere"));
-    cylinder = renderer.upload(engine::makeModel({engine::makeCylinder(0.1f, 0.6f, 40)}, {{0.25f, 0.6f, 0.25f}}, "cylinder"));
+    box = renderer.upload(
+        engine::makeModel({engine::makeBox({0.6f, 0.4f, 0.3f})}, {{0.70f, 0.18f, 0.12f}}, "box"));
+    sphere = renderer.upload(
+        engine::makeModel({engine::makeSphere(0.2f, 48)}, {{0.15f, 0.35f, 0.75f}}, "sphere"));
+    cylinder = renderer.upload(engine::makeModel({engine::makeCylinder(0.1f, 0.6f, 40)},
+                                                 {{0.25f, 0.6f, 0.25f}}, "cylinder"));
   }
   Scene scene;
   scene.instances.push_back({box, Eigen::Affine3f(Eigen::Translation3f(0, 0, 0.15f)), {}});
-  scene.instances.push_back({sphere, Eigen::Affine3f(Eigen::Translation3f(0.55f + sphere_shift, 0.3f, 0.2f)), {}});
+  scene.instances.push_back(
+      {sphere, Eigen::Affine3f(Eigen::Translation3f(0.55f + sphere_shift, 0.3f, 0.2f)), {}});
   scene.instances.push_back({cylinder, Eigen::Affine3f(Eigen::Translation3f(-0.5f, 0.35f, 0)), {}});
   return scene;
 }
@@ -60,7 +64,8 @@ TEST(Snapshot, HarnessDetectsAChangedImage) {
   const engine::Image diff = diffImage(moved, golden, Tolerance{}.max_channel_difference);
   size_t red = 0;
   for (int y = 0; y < diff.height; ++y)
-    for (int x = 0; x < diff.width; ++x) red += diff.pixel(x, y)[0] == 255 && diff.pixel(x, y)[1] == 0;
+    for (int x = 0; x < diff.width; ++x)
+      red += diff.pixel(x, y)[0] == 255 && diff.pixel(x, y)[1] == 0;
   EXPECT_EQ(red, c.differing_pixels);
 }
 
@@ -72,10 +77,11 @@ TEST(Harness, ToleranceRuleOnSyntheticImages) {
   for (int i = 0; i < 200; ++i) two_percent.rgb[3 * static_cast<size_t>(i) * 7] = 200;
   for (int i = 0; i < 50; ++i) half_percent.rgb[3 * static_cast<size_t>(i) * 7] = 200;
   EXPECT_TRUE(passes(compareImages(base, base, 3), Tolerance{}));
-  EXPECT_TRUE(passes(compareImages(off_by_three, base, 3), Tolerance{}));   // threshold is inclusive
+  EXPECT_TRUE(passes(compareImages(off_by_three, base, 3), Tolerance{}));  // threshold is inclusive
   EXPECT_FALSE(passes(compareImages(two_percent, base, 3), Tolerance{}));
   EXPECT_TRUE(passes(compareImages(half_percent, base, 3), Tolerance{}));
-  EXPECT_FALSE(passes(compareImages(engine::Image(100, 50), base, 3), Tolerance{}));  // size mismatch
+  EXPECT_FALSE(
+      passes(compareImages(engine::Image(100, 50), base, 3), Tolerance{}));  // size mismatch
 }
 
 }  // namespace

@@ -17,7 +17,8 @@ namespace {
 const std::filesystem::path kProps = std::filesystem::path(INTENT_SOURCE_DIR) / "assets" / "props";
 
 std::filesystem::path freshDir(const std::string& name) {
-  auto dir = std::filesystem::temp_directory_path() / ("intent_render_shot_" + std::to_string(::getpid())) / name;
+  auto dir = std::filesystem::temp_directory_path() /
+             ("intent_render_shot_" + std::to_string(::getpid())) / name;
   std::filesystem::remove_all(dir);
   return dir;
 }
@@ -45,7 +46,9 @@ TEST(RenderShot, WritesNumberedFramesAndRangesMatchTheFullRender) {
   const Shot shot = tableShot();
   RenderRequest full{freshDir("full"), 1, 3, 320, 180};
   renderShot(shot, full);
-  for (int f = 1; f <= 3; ++f) EXPECT_TRUE(std::filesystem::exists(full.output_dir / ("table_shot.000" + std::to_string(f) + ".png")));
+  for (int f = 1; f <= 3; ++f)
+    EXPECT_TRUE(
+        std::filesystem::exists(full.output_dir / ("table_shot.000" + std::to_string(f) + ".png")));
   RenderRequest part{freshDir("part"), 2, 2, 320, 180};
   renderShot(shot, part);
   EXPECT_FALSE(std::filesystem::exists(part.output_dir / "table_shot.0001.png"));

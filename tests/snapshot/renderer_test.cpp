@@ -14,11 +14,15 @@ namespace intent::engine {
 namespace {
 
 TEST(Renderer, BrokenShaderReportsFileAndLog) {
-  const auto dir = std::filesystem::temp_directory_path() / ("intent_shaders_" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("intent_shaders_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
-  for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(INTENT_SOURCE_DIR) / "shaders"))
-    std::filesystem::copy_file(entry.path(), dir / entry.path().filename(), std::filesystem::copy_options::overwrite_existing);
-  std::ofstream(dir / "mesh.frag") << "#version 450 core\nout vec4 c;\nvoid main() { c = undefined_thing; }\n";
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::filesystem::path(INTENT_SOURCE_DIR) / "shaders"))
+    std::filesystem::copy_file(entry.path(), dir / entry.path().filename(),
+                               std::filesystem::copy_options::overwrite_existing);
+  std::ofstream(dir / "mesh.frag")
+      << "#version 450 core\nout vec4 c;\nvoid main() { c = undefined_thing; }\n";
   setenv("INTENT_SHADER_DIR", dir.c_str(), 1);
   try {
     Renderer renderer;
@@ -37,7 +41,8 @@ TEST(Renderer, UnknownPlatformIsRefusedClearly) {
     GlContext context;
     ADD_FAILURE() << "x11 accepted";
   } catch (const GpuError& e) {
-    EXPECT_NE(std::string(e.what()).find("'device' or 'surfaceless'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("'device' or 'surfaceless'"), std::string::npos)
+        << e.what();
   }
   unsetenv("INTENT_EGL_PLATFORM");
 }
