@@ -1,0 +1,124 @@
+#pragma once
+// Grasp assignments (Koga et al. 1994 §3.2): at an object pose, a grasp of the object's set,
+// the arms that execute it (one per effector, matched by effector name, no arm twice) and the
+// IK posture of each arm (every closed-form 6R solution; the human-arm IK's one posture). An
+// assignment is feasible when every arm reaches its effector pose within its joint limits and
+// the posed arms and hands (fingers at the grasp's posture; idle arms at rest, the swivel chair
+// tracking the object) touch nothing but the object, and that only at the grasping arms'
+// contact links. IK is solved before any collision query; collision reports are only asked for
+// when the caller counts reasons.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "planner/collision/collision_context.hpp"
+#include "planner/manipulation/manipulation_scene.hpp"
+
+namespace intent::planner {
+
+// Why an assignment (or one arm of it) is not feasible.
+enum class Infeasibility {
+  kFeasible,       // it is
+  kOutOfReach,     // an effector pose lies outside an arm's workspace
+  kJointLimits,    // reachable only outside the joint limits
+  kCollision,      // a posed arm or hand touches an obstacle, an idle arm or the object
+  kArmsCollide,    // two grasping arms touch each other
+  kDiscontinuous,  // IK continuity: a joint would move more than the threshold between neighbours
+};
+
+// Short stable name ("feasible", "out_of_reach", ...).
+const char* toString(Infeasibility reason);
+
+// Counts of an enumeration, by reason.
+struct AssignmentCounts {
+  int grasps = 0;        // grasps of the set
+  int arms = 0;          // arms that could grasp
+  int candidates = 0;    // grasp x arms x posture combinations tried (postures: IK answers)
+  int feasible = 0;      // feasible assignments
+  int out_of_reach = 0;  // combinations failing so (per grasp x arms, before postures)
+  int joint_limits = 0;  // per grasp x arms
+  int in_collision = 0;  // per posture
+  int arms_collide = 0;  // per posture
+  std::map<std::string, int> collision_with;  // in_collision by the body touched
+
+  // "212 grasps x 2 arms: 380 out of reach, 44 in collision (table 30, glasses 14)".
+  std::string describe() const;
+};
+
+// One feasible (or tracked) assignment with its posture at one object pose.
+struct PosedAssignment {
+  GraspAssignment assignment;          // grasp id, arms, IK branches (plan.hpp)
+  std::vector<int> scene_arms;         // per effector of the grasp, the ManipulationScene arm
+  std::vector<Eigen::VectorXd> arm_q;  // per effector, values of that arm's arm_variables
+};
+
+// Enumerates and tracks assignments in one scene. Ownership: borrows the scene. Threading:
+// immutable after construction; const methods may run concurrently, each thread with its own
+// CollisionContext.
+class GraspAssigner {
+ public:
+  explicit GraspAssigner(const ManipulationScene& scene);
+
+  // The scene.
+  const ManipulationScene& scene() const { return scene_; }
+  // Per grasp effector, the scene arms whose effector name matches (and are available).
+  const std::vector<int>& armsFor(int grasp, int effector) const {
+    return arms_for_[grasp][effector];
+  }
+  // Finger values (the arm's finger_variables order) for an arm executing a grasp effector.
+  const Eigen::VectorXd& fingers(int grasp, int effector, int scene_arm) const;
+
+  // The effector's target pose in the world for a grasp effector with the object at X.
+  Eigen::Isometry3d effectorTarget(int grasp, int effector,
+                                   const Eigen::Isometry3d& world_from_object) const;
+  // IK: every posture of `scene_arm` putting the grasp's effector on its target with the object
+  // at X (values of the arm variables), nearest `reference` first (the human IK has one).
+  Status solveArm(int scene_arm, int grasp, int effector,
+                  const Eigen::Isometry3d& world_from_object, const Eigen::VectorXd& reference,
+                  std::vector<Eigen::VectorXd>& solutions) const;
+
+  // Every feasible assignment at X, in grasp, arm and posture order. Counts reasons when
+  // `counts` is given (then collisions are attributed to the bodies touched, which costs a
+  // full report per colliding posture). ik_calls is incremented per IK solve.
+  std::vector<PosedAssignment> enumerate(CollisionContext& context,
+                                         const Eigen::Isometry3d& world_from_object,
+                                         AssignmentCounts* counts = nullptr,
+                                         std::int64_t* ik_calls = nullptr) const;
+  // Every feasible assignment at X of the given grasp with the given arms (one per effector).
+  void enumerateGrasp(CollisionContext& context, const Eigen::Isometry3d& world_from_object,
+                      int grasp, const std::vector<int>& scene_arms,
+                      std::vector<PosedAssignment>& out, AssignmentCounts* counts,
+                      std::int64_t* ik_calls) const;
+
+  // Mechanism configurations for a posture at X: idle arms at rest, swivels tracking, the
+  // grasping arms at their postures with the grasp's fingers.
+  std::vector<Eigen::VectorXd> configuration(const PosedAssignment& posed,
+                                             const Eigen::Isometry3d& world_from_object) const;
+  // Collision check of a posture at X (kFeasible, kCollision or kArmsCollide); fills `counts`
+  // when given.
+  Infeasibility checkCollision(CollisionContext& context, const PosedAssignment& posed,
+                               const Eigen::Isometry3d& world_from_object,
+                               AssignmentCounts* counts = nullptr) const;
+  // The same assignment at a neighbouring pose X, continuing `from`: per arm the IK answer
+  // nearest its previous posture, rejected (kDiscontinuous) when any of its joints moves more
+  // than continuity_rad. Collision is NOT checked here (callers cache it).
+  Infeasibility track(const PosedAssignment& from, const Eigen::Isometry3d& world_from_object,
+                      double continuity_rad, PosedAssignment& to,
+                      std::int64_t* ik_calls = nullptr) const;
+
+  // Sliding neighbours (Koga et al. §3.2): grasps with the same effectors in the same order
+  // whose every effector pose lies within distance_m and angle_rad of grasp's; empty when
+  // sliding is off (distance_m <= 0).
+  std::vector<int> slidingNeighbours(int grasp, double distance_m, double angle_rad) const;
+
+ private:
+  const ManipulationScene& scene_;
+  std::vector<std::vector<std::vector<int>>> arms_for_;             // [grasp][effector]
+  std::vector<std::vector<std::vector<Eigen::VectorXd>>> fingers_;  // [grasp][effector][arm]
+};
+
+}  // namespace intent::planner
