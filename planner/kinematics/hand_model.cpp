@@ -1,5 +1,6 @@
 #include "planner/kinematics/hand_model.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <stdexcept>
 
@@ -114,7 +115,88 @@ HandModel::HandModel(ArmSide side, double hand_length_m, std::string prefix) {
     FingerSegment s = segment;
     s.link = tree_.findLink(name);
     segments_.push_back(s);
+    capsules_.push_back({s.link, Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, -s.length_m),
+                         s.radius_m});
   }
+}
+
+HandModel::HandModel(const HandGeometry& g) : hand_from_bone_(g.hand_from_bone) {
+  const std::string p =
+      !g.prefix.empty() ? g.prefix : (g.side == ArmSide::kRight ? "right" : "left");
+  const std::string bone = !g.bone_link.empty() ? g.bone_link : p + "HandBone";
+  const double v = 4.0, a = 20.0;  // finger joint speed limits [rad/s], [rad/s^2]
+  TreeBuilder builder(p + "Hand");
+  builder.addJoint(fixedJoint(bone + "Mount", g.hand_from_bone), p + "Hand", bone);
+  int next_posture = 0;
+  for (const FingerBoneSpec& b : g.bones) {
+    const std::string parent = b.parent.empty() ? bone : b.parent;
+    if (builder.findLink(parent) < 0)
+      throw std::invalid_argument("HandModel: finger bone '" + b.name + "' has unknown parent '" +
+                                  parent + "'");
+    if (b.dofs.empty()) {
+      builder.addJoint(fixedJoint(b.name + "Mount", b.parent_from_bone), parent, b.name);
+      continue;
+    }
+    // One revolute joint per DOF; all but the last end in an intermediate link, so the bone's
+    // link is parent_from_bone * R(axis_1, q_1) * R(axis_2, q_2) ...
+    std::string from = parent;
+    for (size_t d = 0; d < b.dofs.size(); ++d) {
+      const FingerDofSpec& dof = b.dofs[d];
+      if (dof.posture_index != next_posture)
+        throw std::invalid_argument("HandModel: DOF '" + dof.name + "' of '" + b.name +
+                                    "' drives posture value " +
+                                    std::to_string(dof.posture_index) + ", expected " +
+                                    std::to_string(next_posture) + " (" +
+                                    (next_posture < kDof ? postureKeys()[next_posture] : "none") +
+                                    ")");
+      ++next_posture;
+      if (!(std::abs(dof.axis.norm() - 1.0) < 1e-6))
+        throw std::invalid_argument("HandModel: DOF '" + dof.name + "' of '" + b.name +
+                                    "' has a non-unit axis");
+      std::string name = dof.name;
+      if (!name.empty()) name[0] = static_cast<char>(std::toupper(name[0]));
+      const std::string to = d + 1 == b.dofs.size() ? b.name : b.name + "." + dof.name;
+      builder.addJoint(revoluteJoint(b.name + name,
+                                     d == 0 ? b.parent_from_bone : Eigen::Isometry3d::Identity(),
+                                     dof.axis.normalized(), dof.lower, dof.upper, v, a),
+                       from, to);
+      from = to;
+    }
+  }
+  if (next_posture != kDof)
+    throw std::invalid_argument("HandModel: the finger bones drive " +
+                                std::to_string(next_posture) + " posture values, expected 19 (" +
+                                postureKeys()[next_posture] + " is missing)");
+  tree_ = builder.build();
+  bone_link_ = tree_.findLink(bone);
+  if (g.bone_capsule) {
+    LinkCapsule c = *g.bone_capsule;
+    c.link = bone_link_;
+    capsules_.push_back(c);
+  }
+  for (const FingerBoneSpec& b : g.bones) {
+    if (!b.capsule) continue;
+    LinkCapsule c = *b.capsule;
+    c.link = tree_.findLink(b.name);
+    capsules_.push_back(c);
+  }
+}
+
+const std::array<std::string, HandModel::kDof>& HandModel::postureKeys() {
+  static const std::array<std::string, kDof> keys = {
+      "thumbMetacarpal",   "thumbProximal",    "thumbDistal",      "indexSpread",
+      "indexProximal",     "indexIntermediate", "indexDistal",     "middleSpread",
+      "middleProximal",    "middleIntermediate", "middleDistal",   "ringSpread",
+      "ringProximal",      "ringIntermediate", "ringDistal",       "littleSpread",
+      "littleProximal",    "littleIntermediate", "littleDistal"};
+  return keys;
+}
+
+int HandModel::postureIndex(const std::string& key) {
+  const auto& keys = postureKeys();
+  for (int i = 0; i < kDof; ++i)
+    if (keys[i] == key) return i;
+  return -1;
 }
 
 Eigen::VectorXd HandModel::openPosture() {

@@ -1,5 +1,7 @@
 #include "planner/kinematics/human_body.hpp"
 
+#include <stdexcept>
+
 #include "planner/kinematics/tree_builder.hpp"
 
 namespace intent::planner {
@@ -45,6 +47,28 @@ HumanBody::HumanBody(HumanBodyParameters parameters)
       left_(armParameters(parameters_, ArmSide::kLeft)),
       right_hand_(ArmSide::kRight, right_.parameters().hand_length_m),
       left_hand_(ArmSide::kLeft, left_.parameters().hand_length_m) {
+  build();
+}
+
+HumanBody::HumanBody(HumanBodyParameters parameters, HumanArmParameters right_arm,
+                     HumanArmParameters left_arm, const HandGeometry& right_hand,
+                     const HandGeometry& left_hand)
+    : parameters_(std::move(parameters)),
+      right_(std::move(right_arm)),
+      left_(std::move(left_arm)),
+      right_hand_(right_hand),
+      left_hand_(left_hand) {
+  if (right_.parameters().side != ArmSide::kRight || left_.parameters().side != ArmSide::kLeft ||
+      right_hand.side != ArmSide::kRight || left_hand.side != ArmSide::kLeft)
+    throw std::invalid_argument("HumanBody: arms and hands must be given right, then left");
+  if (right_.prefix() == left_.prefix())
+    throw std::invalid_argument("HumanBody: both arms have the prefix '" + right_.prefix() + "'");
+  parameters_.right_shoulder_m = right_.parameters().parent_from_shoulder.translation();
+  parameters_.left_shoulder_m = left_.parameters().parent_from_shoulder.translation();
+  build();
+}
+
+void HumanBody::build() {
   TreeBuilder builder("seat");
   builder.addJoint(
       revoluteJoint("chairSwivel", Eigen::Isometry3d::Identity(), Eigen::Vector3d::UnitZ(),
@@ -66,6 +90,11 @@ HumanBody::HumanBody(HumanBodyParameters parameters)
 
 int HumanBody::handLink(ArmSide side) const {
   return tree_.findLink(arm(side).prefix() + "Hand");
+}
+
+int HumanBody::effectorLink(ArmSide side) const {
+  const HandModel& h = hand(side);
+  return tree_.findLink(h.tree().linkName(h.boneLink()));
 }
 
 }  // namespace intent::planner

@@ -36,6 +36,13 @@ class HumanBody {
  public:
   // Builds the body; throws std::invalid_argument for bad numbers.
   explicit HumanBody(HumanBodyParameters parameters = {});
+  // A body measured from a skeleton (app/human_model): the arms' parameters (shoulder frames in
+  // the torso frame, e.g. HumanArmParameters::fromRestPose) and the measured hands. The swivel
+  // limits and stature come from `parameters`; its shoulders are replaced by the arms'.
+  // Throws std::invalid_argument for bad numbers or sides that do not match.
+  HumanBody(HumanBodyParameters parameters, HumanArmParameters right_arm,
+            HumanArmParameters left_arm, const HandGeometry& right_hand,
+            const HandGeometry& left_hand);
 
   // The numbers it was built from.
   const HumanBodyParameters& parameters() const { return parameters_; }
@@ -60,10 +67,21 @@ class HumanBody {
   // Link index of the torso (turned by the swivel) and of each hand.
   int torsoLink() const { return torso_link_; }
   int handLink(ArmSide side) const;
+  // Link of the grasp effector frame of a hand (the rig's hand-bone frame; the hand link itself
+  // for a body built from numbers).
+  int effectorLink(ArmSide side) const;
+  // hand_link_from_effector: where the effector frame sits on the IK's hand link. An IK target
+  // for a grasp is world_from_effector * handFromEffector().inverse().
+  const Eigen::Isometry3d& handFromEffector(ArmSide side) const {
+    return hand(side).handFromBone();
+  }
   // seat_from_torso for a swivel angle (the arms' IK targets are expressed in the torso).
   static Eigen::Isometry3d seatFromTorso(double swivel_rad);
 
  private:
+  // Assembles the tree from the arms and hands (both constructors).
+  void build();
+
   HumanBodyParameters parameters_;
   HumanArm right_, left_;
   HandModel right_hand_, left_hand_;
