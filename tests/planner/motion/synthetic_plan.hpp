@@ -104,7 +104,7 @@ struct SyntheticScene {
       w.world_from_object = {object};
       return w;
     };
-    auto resting = [](const char* support) {
+    auto restingOn = [](const char* support) {
       ObjectHold hold;
       hold.object = 0;
       hold.support = support;
@@ -120,7 +120,7 @@ struct SyntheticScene {
     PlanSegment reach_segment;
     reach_segment.kind = SegmentKind::kTransit;
     reach_segment.moving_arms = {right};
-    reach_segment.holds = {resting("table")};
+    reach_segment.holds = {restingOn("table")};
     reach_segment.path = {waypoint(rest, robot_rest, resting), waypoint(via, robot_rest, resting),
                           waypoint(reach_closed, robot_rest, resting)};
     PlanSegment carry_segment;
@@ -132,7 +132,7 @@ struct SyntheticScene {
     PlanSegment return_segment;
     return_segment.kind = SegmentKind::kTransit;
     return_segment.moving_arms = {right};
-    return_segment.holds = {resting("head")};
+    return_segment.holds = {restingOn("head")};
     return_segment.path = {waypoint(carry.back(), robot_rest, placed),
                            waypoint(home, robot_rest, placed)};
     PlanSegment robot_segment;
