@@ -92,6 +92,22 @@ double ArmJointSpace::displacementBound(const Eigen::VectorXd& a, const Eigen::V
   return bound;
 }
 
+std::pair<int, int> ArmJointSpace::carrier(BodyId id) const {
+  const BodyInfo& body = world().body(id);
+  if (body.kind == BodyKind::kObject && held_) return {held_->arm, held_->link};
+  if (body.kind == BodyKind::kArmLink &&
+      std::find(arms_.begin(), arms_.end(), body.arm) != arms_.end()) {
+    return {body.arm, body.link};
+  }
+  return {-1, -1};
+}
+
+bool ArmJointSpace::movesRelatively(BodyId a, BodyId b) const {
+  // Two links of one arm may keep their pose when the joints between them do not move, but
+  // that depends on the segment: count them as moving (the safe answer).
+  return carrier(a) != carrier(b);
+}
+
 void ArmJointSpace::toWorldState(const Eigen::VectorXd& q, WorldState& state) const {
   if (q.size() != dimension()) {
     throw std::invalid_argument("ArmJointSpace: configuration of size " + std::to_string(q.size()) +

@@ -5,6 +5,7 @@
 // the object rigidly (a transfer motion); the carried object then counts in the displacement bound.
 
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "planner/collision/configuration_space.hpp"
@@ -33,6 +34,9 @@ class ArmJointSpace : public ConfigurationSpace {
   double displacementBound(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const override;
   // Links of an arm move relative to each other: factor 2.
   double relativeMotionFactor() const override { return 2.0; }
+  // Bodies move together when both are fixed (static, or on an arm that does not move) or on
+  // one link of a moving arm; the held object moves with its holding link.
+  bool movesRelatively(BodyId a, BodyId b) const override;
   // Copies q into the moving arms' joints (and carries the held object).
   void toWorldState(const Eigen::VectorXd& q, WorldState& state) const override;
   // "<arm>.<joint name>".
@@ -51,6 +55,9 @@ class ArmJointSpace : public ConfigurationSpace {
   WorldState base_;
   std::optional<HeldObject> held_;
   Eigen::VectorXd radius_;
+
+  // (arm, link) a body moves with; (-1, -1) when it does not move in this space.
+  std::pair<int, int> carrier(BodyId id) const;
 };
 
 }  // namespace intent::planner

@@ -30,15 +30,55 @@ struct QueryData {
   bool skip(BodyId a, BodyId b) const { return !world->pairChecked(a, b) || allowed->allows(a, b); }
 };
 
+// True when two touching bodies of an allowed contact overlap by at most its tolerance
+// (the three measures of AllowedContact, world_state.hpp).
+bool withinTolerance(const CollisionWorld& world, const AllowedContact& contact,
+                     const fcl::CollisionObjectd& object_a, const fcl::CollisionObjectd& object_b,
+                     fcl::CollisionResultd& scratch) {
+  const double depth = contact.max_penetration_m;
+  if (!(depth > 0.0)) return false;
+  const Eigen::Isometry3d pose_a(object_a.getTransform().matrix());
+  const Eigen::Isometry3d pose_b(object_b.getTransform().matrix());
+  const auto& shell_a = world.convexShape(contact.a);
+  const auto& shell_b = world.convexShape(contact.b);
+  if (contact.separation.isZero() && (shell_a || shell_b)) {
+    if (shell_a && reachesDeeperThan(*shell_a, pose_a, world.mesh(contact.b), pose_b, depth)) {
+      return false;
+    }
+    if (shell_b && reachesDeeperThan(*shell_b, pose_b, world.mesh(contact.a), pose_a, depth)) {
+      return false;
+    }
+    return true;
+  }
+  // Directional: `a` moved by the tolerance along the separation must be clear of `b`.
+  const Eigen::Vector3d direction =
+      contact.separation.isZero() ? Eigen::Vector3d::UnitZ() : contact.separation.normalized();
+  fcl::Transform3d lifted = object_a.getTransform();
+  lifted.translation() += depth * direction;
+  fcl::CollisionRequestd request;
+  scratch.clear();
+  fcl::collide(object_a.collisionGeometry().get(), lifted, object_b.collisionGeometry().get(),
+               object_b.getTransform(), request, scratch);
+  return !scratch.isCollision();
+}
+
 bool collideCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* raw) {
   QueryData& data = *static_cast<QueryData*>(raw);
   if (data.done) return true;
   const BodyId a = bodyOf(o1), b = bodyOf(o2);
-  if (data.skip(a, b)) return false;
+  if (!data.world->pairChecked(a, b)) return false;
   data.result.clear();
   fcl::collide(o1, o2, data.request, data.result);
   if (!data.result.isCollision()) return false;
-  data.report->contacts.push_back({std::min(a, b), std::max(a, b)});
+  const AllowedContact* allowed = data.allowed->find(a, b);
+  if (allowed != nullptr) {
+    const bool forward = allowed->a == a;
+    if (withinTolerance(*data.world, *allowed, forward ? *o1 : *o2, forward ? *o2 : *o1,
+                        data.result)) {
+      return false;
+    }
+  }
+  data.report->contacts.push_back({std::min(a, b), std::max(a, b), allowed != nullptr});
   data.done = !data.collect_all;
   return data.done;
 }
@@ -65,6 +105,7 @@ std::string CollisionReport::describe(const CollisionWorld& world) const {
   for (const Contact& c : contacts) {
     if (!text.empty()) text += ", ";
     text += world.pairName(c.a, c.b);
+    if (c.too_deep) text += " (deeper than the contact allows)";
   }
   return text;
 }

@@ -14,8 +14,9 @@ namespace intent::planner {
 
 // One pair of bodies found in contact.
 struct Contact {
-  BodyId a = -1;  // first body
-  BodyId b = -1;  // second body
+  BodyId a = -1;          // first body
+  BodyId b = -1;          // second body
+  bool too_deep = false;  // an allowed contact, overlapping more than its tolerance
 };
 
 // Outcome of a collision query.
@@ -41,11 +42,13 @@ class CollisionContext {
   // The world queried.
   const CollisionWorld& world() const { return world_; }
 
-  // True when some forbidden pair touches at `state` (stops at the first contact).
+  // True when some forbidden pair touches at `state`, or an allowed pair overlaps deeper than
+  // its tolerance (stops at the first such contact).
   bool inCollision(const WorldState& state);
   // Every forbidden contact at `state` (for start/goal diagnostics).
   CollisionReport collisionReport(const WorldState& state);
-  // Smallest distance (m) between any checked, not-allowed pair at `state` (0 when touching);
+  // Smallest distance (m) between any checked pair at `state` that is not an allowed contact
+  // (0 when touching);
   // `limit_m` lets the query stop refining pairs farther apart than that.
   double clearance(const WorldState& state, double limit_m = 1e9);
 

@@ -48,6 +48,7 @@ CollisionWorld::CollisionWorld(CollisionWorldSpec spec) : fcl_(std::make_unique<
     info.link = link;
     info.bounding_radius_m = boundingRadius(mesh);
     fcl_->geometry.push_back(makeBvh(mesh));
+    convex_.push_back(convexPlanes(mesh));
     bodies_.push_back(std::move(info));
     meshes_.push_back(std::move(mesh));
     static_pose_.push_back(pose);

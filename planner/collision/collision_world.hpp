@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "planner/collision/convex_core.hpp"
 #include "planner/collision/triangle_mesh.hpp"
 #include "planner/kinematics/kinematic_tree.hpp"
 
@@ -111,6 +112,9 @@ class CollisionWorld {
   const Eigen::Isometry3d& staticPose(BodyId id) const { return static_pose_[id]; }
   // The mesh a body was built from (object frame = mesh frame).
   const TriangleMesh& mesh(BodyId id) const { return meshes_[id]; }
+  // The face planes of a body whose mesh is convex (up to 4096 triangles), else std::nullopt:
+  // how allowed contacts measure penetration into it (world_state.hpp).
+  const std::optional<ConvexPlanes>& convexShape(BodyId id) const { return convex_[id]; }
   // False for pairs never checked: static-static, same body, adjacent links, always-allowed.
   bool pairChecked(BodyId a, BodyId b) const { return checked_[a * bodyCount() + b] != 0; }
   // "a / b" with body names, for status messages.
@@ -122,6 +126,7 @@ class CollisionWorld {
  private:
   std::vector<BodyInfo> bodies_;
   std::vector<TriangleMesh> meshes_;
+  std::vector<std::optional<ConvexPlanes>> convex_;
   std::vector<Eigen::Isometry3d> static_pose_;
   std::vector<ArmModel> arms_;
   std::vector<char> checked_;

@@ -18,6 +18,10 @@ bool ConfigurationSpace::withinBounds(const Eigen::VectorXd& q) const {
          (q.array() <= upper_.array()).all();
 }
 
+bool ConfigurationSpace::movesRelatively(BodyId, BodyId) const {
+  return true;
+}
+
 WorldState ConfigurationSpace::worldState(const Eigen::VectorXd& q) const {
   WorldState state;
   toWorldState(q, state);

@@ -38,6 +38,10 @@ class ConfigurationSpace {
   // Relative displacement of two moving bodies is bounded by this factor times
   // displacementBound (1 with a single rigid moving body, 2 with articulated ones).
   virtual double relativeMotionFactor() const = 0;
+  // False when bodies a and b keep their relative pose along every motion of this space (both
+  // fixed, or both carried by one rigid part). Motion validation must sample allowed contacts
+  // whose bodies move relative to each other; the default, true, is always safe.
+  virtual bool movesRelatively(BodyId a, BodyId b) const;
   // Writes configuration q into a full world state (the space keeps the rest fixed).
   virtual void toWorldState(const Eigen::VectorXd& q, WorldState& state) const = 0;
   // A full world state at q.

@@ -40,6 +40,11 @@ double ObjectPoseSpace::displacementBound(const Eigen::VectorXd& a,
   return distance(a, b);
 }
 
+bool ObjectPoseSpace::movesRelatively(BodyId a, BodyId b) const {
+  const BodyId object = world().objectBody();
+  return (a == object) != (b == object);
+}
+
 void ObjectPoseSpace::toWorldState(const Eigen::VectorXd& q, WorldState& state) const {
   state = base_;
   state.world_from_object = pose(q);

@@ -23,6 +23,8 @@ class ObjectPoseSpace : public ConfigurationSpace {
   double displacementBound(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const override;
   // One rigid moving body.
   double relativeMotionFactor() const override { return 1.0; }
+  // Only the object moves: true when exactly one of a, b is the object.
+  bool movesRelatively(BodyId a, BodyId b) const override;
   // Sets the object pose.
   void toWorldState(const Eigen::VectorXd& q, WorldState& state) const override;
   // x, y, z, rx, ry, rz.

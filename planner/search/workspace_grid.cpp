@@ -58,6 +58,9 @@ WorkspaceGrid WorkspaceGrid::fromWorld(const CollisionWorld& world, const WorldS
     arm.tree->forwardKinematics(state.arm_q.at(a), link_poses, arm.world_from_root);
     for (std::size_t k = 0; k < arm.bodies.size(); ++k) {
       const BodyId id = arm.bodies[k];
+      // The effector links holding the object (allowed to touch it) move with it: they are no
+      // obstacle to its own path.
+      if (world.objectBody() >= 0 && state.allowed.allows(world.objectBody(), id)) continue;
       const Eigen::Isometry3d pose = link_poses[world.body(id).link] * arm.link_from_body[k];
       for (const auto& t : world.mesh(id).triangles) {
         const auto& v = world.mesh(id).vertices;

@@ -25,7 +25,10 @@ class WorkspaceGrid {
   WorkspaceGrid(const Eigen::Vector3d& origin, double cell_m, const Cell& size);
 
   // Grid covering [lower, upper] at cell_m, with every body of `world` except the object
-  // occupying cells (static bodies at their poses, arm links at `state`).
+  // occupying cells (static bodies at their poses, arm links at `state`). Arm links the object
+  // may touch at `state` (the contact links of the effectors holding it) are left out: they
+  // carry the object and never block its path. Static bodies it may touch (its support) stay:
+  // touching is allowed, passing through is not.
   static WorkspaceGrid fromWorld(const CollisionWorld& world, const WorldState& state,
                                  const Eigen::Vector3d& lower, const Eigen::Vector3d& upper,
                                  double cell_m);

@@ -55,8 +55,8 @@ TEST(AllowedContacts, ObjectRestingOnTableIsValidArmTouchingTableIsNot) {
   CollisionContext context(world);
   const Eigen::VectorXd above = scene.reach({0.30, 0.45, 0.95});
   WorldState state = scene.state(above);
-  // Sink the glasses 1 mm into the table so that they really touch it.
-  state.world_from_object.translation().z() = fixtures::kTableTop + 0.0225 - 0.001;
+  // Sink the glasses 0.5 mm into the table (within the 1 mm a resting contact allows).
+  state.world_from_object.translation().z() = fixtures::kTableTop + 0.0225 - 0.0005;
   EXPECT_FALSE(context.inCollision(state));
   WorldState not_resting = state;
   not_resting.allowed = {};
@@ -75,17 +75,28 @@ TEST(AllowedContacts, ObjectRestingOnTableIsValidArmTouchingTableIsNot) {
   EXPECT_TRUE(names_table) << arm_report.describe(world);
 }
 
+// The glasses against the palm's face (hand frame y), overlapping it by `overlap_m`; `lift`
+// moves them along the palm's normal (negative: into the palm).
+WorldState glassesAgainstPalm(const fixtures::HumanTableScene& scene, const Eigen::VectorXd& q,
+                              double overlap_m) {
+  WorldState state = scene.state(q);
+  const Eigen::Isometry3d hand = scene.arm->handPose(q);
+  state.world_from_object = hand;
+  // Palm box: 3 cm thick (y), centred 9 cm down the hand's z; glasses 5 cm deep (y).
+  state.world_from_object.translation() +=
+      hand.linear() * Eigen::Vector3d(0, 0.015 + 0.025 - overlap_m, -0.09);
+  return state;
+}
+
+// Held: only the grasping hand may touch, by at most 1 mm; the hand through the object is a
+// collision even though the pair is allowed.
 TEST(AllowedContacts, HeldObjectMayTouchOnlyTheGraspingBodies) {
   auto scene = makeHumanTableScene();
   const CollisionWorld& world = *scene.world;
   CollisionContext context(world);
   const Eigen::VectorXd q = scene.reach({0.30, 0.45, 0.95});
-  // Put the glasses across the palm, 10 cm below the wrist centre.
-  WorldState state = scene.state(q);
-  state.world_from_object = scene.arm->handPose(q);
-  state.world_from_object.translation() +=
-      scene.arm->handPose(q).linear() * Eigen::Vector3d(0, 0, -0.10);
   const BodyId hand = *world.findBody("hand");
+  WorldState state = glassesAgainstPalm(scene, q, 0.0005);
   state.allowed = AllowedContacts::objectHeldBy(world, {hand});
   EXPECT_FALSE(context.inCollision(state)) << context.collisionReport(state).describe(world);
   state.allowed = AllowedContacts::objectRestingOn(world, scene.table);  // not held: a collision
@@ -93,6 +104,85 @@ TEST(AllowedContacts, HeldObjectMayTouchOnlyTheGraspingBodies) {
   ASSERT_TRUE(report.inCollision());
   EXPECT_NE(report.describe(world).find("hand / glasses"), std::string::npos)
       << report.describe(world);
+  // The hand's link index gives the same rule (ActorModel::contact_links).
+  state.allowed = AllowedContacts::objectHeldByLinks(world, 0, {world.body(hand).link});
+  ASSERT_EQ(state.allowed.pairs.size(), 1u);
+  EXPECT_EQ(state.allowed.pairs[0].b, hand);
+  EXPECT_FALSE(context.inCollision(state));
+}
+
+TEST(AllowedContacts, PadTouchingTheObjectIsAcceptedThePalmThroughItIsNot) {
+  auto scene = makeHumanTableScene();
+  const CollisionWorld& world = *scene.world;
+  CollisionContext context(world);
+  const Eigen::VectorXd q = scene.reach({0.30, 0.45, 0.95});
+  const AllowedContacts held = AllowedContacts::objectHeldBy(world, {*world.findBody("hand")});
+  // Overlaps up to the 1 mm tolerance touch; deeper ones (down to the hand right through the
+  // glasses: overlap 4 cm) do not.
+  for (double overlap : {0.0, 0.0005, 0.0009}) {
+    WorldState state = glassesAgainstPalm(scene, q, overlap);
+    state.allowed = held;
+    EXPECT_FALSE(context.inCollision(state)) << overlap;
+  }
+  for (double overlap : {0.0011, 0.002, 0.005, 0.02, 0.04}) {
+    WorldState state = glassesAgainstPalm(scene, q, overlap);
+    state.allowed = held;
+    const CollisionReport report = context.collisionReport(state);
+    ASSERT_TRUE(report.inCollision()) << overlap;
+    EXPECT_EQ(report.describe(world), "hand / glasses (deeper than the contact allows)");
+  }
+}
+
+// Resting: the object may touch its support by at most 1 mm, measured along the support's up.
+TEST(AllowedContacts, RestingObjectSunkFiveMillimetresIntoItsTableIsRejected) {
+  auto scene = makeHumanTableScene();
+  const CollisionWorld& world = *scene.world;
+  CollisionContext context(world);
+  const WorldState resting = scene.state(scene.reach({0.30, 0.45, 0.95}));
+  for (double sink : {0.0, 0.0005, 0.001 - 1e-6}) {
+    WorldState state = resting;
+    state.world_from_object.translation().z() -= sink;
+    EXPECT_FALSE(context.inCollision(state)) << sink;
+  }
+  for (double sink : {0.0011, 0.005, 0.03}) {
+    WorldState state = resting;
+    state.world_from_object.translation().z() -= sink;
+    EXPECT_TRUE(context.inCollision(state)) << sink;
+  }
+  // A tighter tolerance is honoured.
+  WorldState state = resting;
+  state.world_from_object.translation().z() -= 0.0005;
+  state.allowed = AllowedContacts::objectRestingOn(world, scene.table, 0.0002);
+  EXPECT_TRUE(context.inCollision(state));
+}
+
+// The contacts allowed change along a plan: resting; held by A while still on the table; held by
+// A and B; lifted (held, off the table); resting again. Each query carries its own rules.
+TEST(AllowedContacts, RulesChangeAlongAPlan) {
+  CollisionWorldSpec spec;
+  spec.obstacles.push_back(fixtures::box("table", {0.5, 0.5, 0.04}, {0, 0, -0.02}));
+  // Two pads (stand-ins for two effectors' contact links) pressing the box's sides by 0.5 mm.
+  spec.obstacles.push_back(fixtures::box("pad_a", {0.02, 0.04, 0.04}, {-0.0595, 0, 0.05}));
+  spec.obstacles.push_back(fixtures::box("pad_b", {0.02, 0.04, 0.04}, {0.0595, 0, 0.05}));
+  spec.object = makeBoxMesh("box", {0.10, 0.05, 0.10});
+  const CollisionWorld world(std::move(spec));
+  const BodyId table = *world.findBody("table"), a = *world.findBody("pad_a"),
+               b = *world.findBody("pad_b");
+  CollisionContext context(world);
+  WorldState state;
+  state.world_from_object.translation() = Eigen::Vector3d(0, 0, 0.05 - 0.0005);  // on the table
+  const AllowedContacts resting = AllowedContacts::objectRestingOn(world, table);
+  auto contacts = [&](const AllowedContacts& allowed) {
+    state.allowed = allowed;
+    return context.collisionReport(state).describe(world);
+  };
+  EXPECT_EQ(contacts(resting), "pad_a / box, pad_b / box");
+  EXPECT_EQ(contacts(resting + AllowedContacts::objectHeldBy(world, {a})), "pad_b / box");
+  EXPECT_EQ(contacts(resting + AllowedContacts::objectHeldBy(world, {a, b})), "");
+  EXPECT_EQ(contacts(AllowedContacts::objectHeldBy(world, {a, b})), "table / box");
+  state.world_from_object.translation().z() += 0.01;  // lifted 1 cm: the table is clear
+  EXPECT_EQ(contacts(AllowedContacts::objectHeldBy(world, {a, b})), "");
+  EXPECT_EQ(contacts(resting), "pad_a / box, pad_b / box");  // not held: the pads may not touch
 }
 
 TEST(CollisionContext, ClearanceMatchesKnownGap) {
