@@ -7,8 +7,11 @@ pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 pkg_check_modules(OPENGL REQUIRED IMPORTED_TARGET opengl)
 find_package(Threads REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+# glTF export writes through tinygltf (Debian libtinygltf-dev, a shared library).
+pkg_check_modules(TINYGLTF REQUIRED IMPORTED_TARGET tinygltf)
 
 add_library(intent_engine STATIC ${INTENT_ENGINE_SOURCES})
 target_link_libraries(intent_engine PUBLIC Eigen3::Eigen PkgConfig::ASSIMP PkgConfig::SPNG
-                      PkgConfig::EGL PkgConfig::OPENGL PkgConfig::STB Threads::Threads)
+                      PkgConfig::EGL PkgConfig::OPENGL PkgConfig::STB PkgConfig::TINYGLTF
+                      Threads::Threads)
 target_compile_definitions(intent_engine PUBLIC GL_GLEXT_PROTOTYPES)
