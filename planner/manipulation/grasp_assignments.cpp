@@ -77,7 +77,8 @@ std::string AssignmentCounts::describe() const {
   return text;
 }
 
-GraspAssigner::GraspAssigner(const ManipulationScene& scene) : scene_(scene) {
+GraspAssigner::GraspAssigner(const ManipulationScene& scene, std::vector<bool> usable)
+    : scene_(scene) {
   const GraspSet& set = scene.grasps();
   const std::vector<SceneArm>& arms = scene.arms();
   arms_for_.resize(set.grasps.size());
@@ -100,7 +101,8 @@ GraspAssigner::GraspAssigner(const ManipulationScene& scene) : scene_(scene) {
           if (k >= 0) values[k] = value;
         }
         fingers_[g][e][a] = values;
-        if (arm.available && arm.effector == effector.effector) arms_for_[g][e].push_back(a);
+        if (arm.available && arm.effector == effector.effector && (usable.empty() || usable[a]))
+          arms_for_[g][e].push_back(a);
       }
     }
   }
@@ -159,11 +161,11 @@ std::vector<Eigen::VectorXd> GraspAssigner::configuration(
 
 Infeasibility GraspAssigner::checkCollision(CollisionContext& context, const PosedAssignment& posed,
                                             const Eigen::Isometry3d& world_from_object,
-                                            AssignmentCounts* counts) const {
+                                            AssignmentCounts* counts, BodyId support) const {
   WorldState& state = context.scratchState();
   state.arm_q = configuration(posed, world_from_object);
   state.world_from_object = world_from_object;
-  state.allowed = scene_.allowedFor(posed.scene_arms);
+  state.allowed = scene_.allowedFor(posed.scene_arms, support);
   if (!counts)
     return context.inCollision(state) ? Infeasibility::kCollision : Infeasibility::kFeasible;
   const CollisionReport report = context.collisionReport(state);
@@ -195,7 +197,7 @@ void GraspAssigner::enumerateGrasp(CollisionContext& context,
                                    const Eigen::Isometry3d& world_from_object, int grasp,
                                    const std::vector<int>& scene_arms,
                                    std::vector<PosedAssignment>& out, AssignmentCounts* counts,
-                                   std::int64_t* ik_calls) const {
+                                   std::int64_t* ik_calls, BodyId support) const {
   const int n = static_cast<int>(scene_arms.size());
   // IK first: every posture of every arm.
   std::vector<std::vector<Eigen::VectorXd>> postures(n);
@@ -231,7 +233,8 @@ void GraspAssigner::enumerateGrasp(CollisionContext& context,
       posed.arm_q.push_back(postures[e][index[e]]);
     }
     if (counts) ++counts->candidates;
-    if (checkCollision(context, posed, world_from_object, counts) == Infeasibility::kFeasible) {
+    if (checkCollision(context, posed, world_from_object, counts, support) ==
+        Infeasibility::kFeasible) {
       if (counts) ++counts->feasible;
       out.push_back(std::move(posed));
     }
@@ -244,7 +247,8 @@ void GraspAssigner::enumerateGrasp(CollisionContext& context,
 std::vector<PosedAssignment> GraspAssigner::enumerate(CollisionContext& context,
                                                       const Eigen::Isometry3d& world_from_object,
                                                       AssignmentCounts* counts,
-                                                      std::int64_t* ik_calls) const {
+                                                      std::int64_t* ik_calls,
+                                                      BodyId support) const {
   std::vector<PosedAssignment> out;
   const GraspSet& set = scene_.grasps();
   if (counts) {
@@ -265,7 +269,8 @@ std::vector<PosedAssignment> GraspAssigner::enumerate(CollisionContext& context,
         chosen[e] = arms_for_[g][e][index[e]];
         for (int f = 0; f < e; ++f) distinct = distinct && chosen[f] != chosen[e];
       }
-      if (distinct) enumerateGrasp(context, world_from_object, g, chosen, out, counts, ik_calls);
+      if (distinct)
+        enumerateGrasp(context, world_from_object, g, chosen, out, counts, ik_calls, support);
       int e = n - 1;
       while (e >= 0 && ++index[e] == static_cast<int>(arms_for_[g][e].size())) index[e--] = 0;
       if (e < 0) break;

@@ -61,7 +61,8 @@ struct PosedAssignment {
 // CollisionContext.
 class GraspAssigner {
  public:
-  explicit GraspAssigner(const ManipulationScene& scene);
+  // usable: per scene arm, whether it may grasp (empty: every available arm).
+  explicit GraspAssigner(const ManipulationScene& scene, std::vector<bool> usable = {});
 
   // The scene.
   const ManipulationScene& scene() const { return scene_; }
@@ -87,22 +88,23 @@ class GraspAssigner {
   std::vector<PosedAssignment> enumerate(CollisionContext& context,
                                          const Eigen::Isometry3d& world_from_object,
                                          AssignmentCounts* counts = nullptr,
-                                         std::int64_t* ik_calls = nullptr) const;
+                                         std::int64_t* ik_calls = nullptr,
+                                         BodyId support = -1) const;
   // Every feasible assignment at X of the given grasp with the given arms (one per effector).
   void enumerateGrasp(CollisionContext& context, const Eigen::Isometry3d& world_from_object,
                       int grasp, const std::vector<int>& scene_arms,
                       std::vector<PosedAssignment>& out, AssignmentCounts* counts,
-                      std::int64_t* ik_calls) const;
+                      std::int64_t* ik_calls, BodyId support = -1) const;
 
   // Mechanism configurations for a posture at X: idle arms at rest, swivels tracking, the
   // grasping arms at their postures with the grasp's fingers.
   std::vector<Eigen::VectorXd> configuration(const PosedAssignment& posed,
                                              const Eigen::Isometry3d& world_from_object) const;
   // Collision check of a posture at X (kFeasible, kCollision or kArmsCollide); fills `counts`
-  // when given.
+  // when given. `support`: a body the object rests on and may touch (-1: none).
   Infeasibility checkCollision(CollisionContext& context, const PosedAssignment& posed,
                                const Eigen::Isometry3d& world_from_object,
-                               AssignmentCounts* counts = nullptr) const;
+                               AssignmentCounts* counts = nullptr, BodyId support = -1) const;
   // The same assignment at a neighbouring pose X, continuing `from`: per arm the IK answer
   // nearest its previous posture, rejected (kDiscontinuous) when any of its joints moves more
   // than continuity_rad. Collision is NOT checked here (callers cache it).

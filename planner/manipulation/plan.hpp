@@ -39,7 +39,7 @@ struct PlanArm {
 // A kinematic mechanism of the scene (one per actor): a human body (swivel, two arms, two
 // hands) or a robot (arm and gripper).
 struct PlanMechanism {
-  std::string name;                         // the actor's name in the task script
+  std::string name;  // the actor's name in the task script
   MechanismKind kind = MechanismKind::kHuman;
   std::vector<std::string> variable_names;  // one per entry of q (joint names of the tree)
   std::vector<PlanArm> arms;                // its arms
@@ -54,8 +54,8 @@ struct PlanWaypoint {
 
 // Which arm holds with which effector of which grasp.
 struct ArmGrasp {
-  int mechanism = -1;      // index into ManipulationPlan::mechanisms
-  int arm = -1;            // index into that mechanism's arms
+  int mechanism = -1;       // index into ManipulationPlan::mechanisms
+  int arm = -1;             // index into that mechanism's arms
   int effector_index = -1;  // index into Grasp::effectors
 };
 
@@ -71,20 +71,21 @@ struct GraspAssignment {
 struct PlanEvent {
   enum class Kind { kGrasp, kRelease };
   Kind kind = Kind::kGrasp;
-  int segment = -1;       // the segment at whose END the event happens
-  int object = -1;        // index into ManipulationPlan::objects
-  ArmGrasp arm;           // which arm grasps/releases
-  int grasp_id = -1;      // the grasp taken or let go
+  int segment = -1;   // the segment at whose END the event happens
+  int object = -1;    // index into ManipulationPlan::objects
+  ArmGrasp arm;       // which arm grasps/releases
+  int grasp_id = -1;  // the grasp taken or let go
   // Pose of the object in the effector frame at the event (effector_from_object).
   Eigen::Isometry3d effector_from_object = Eigen::Isometry3d::Identity();
 };
 
 // Who holds an object, or what it rests on, during a segment.
 struct ObjectHold {
-  int object = -1;                 // index into ManipulationPlan::objects
-  std::vector<ArmGrasp> holders;   // empty: the object rests on `support`
-  int grasp_id = -1;               // the grasp the holders use (-1 when resting)
-  std::string support;             // prop it rests on when not held ("" when held)
+  int object = -1;                // index into ManipulationPlan::objects
+  std::vector<ArmGrasp> holders;  // empty: the object rests on `support`
+  int grasp_id = -1;              // the grasp the holders use (-1 when resting)
+  std::vector<int> grasp_ids;     // per holder, its grasp (differs from grasp_id mid-regrasp)
+  std::string support;            // prop it rests on when not held ("" when held)
 };
 
 // One segment: a path of whole-scene configurations. Consecutive waypoints are joined by
@@ -92,11 +93,11 @@ struct ObjectHold {
 // object pose; the planner validated every such piece.
 struct PlanSegment {
   SegmentKind kind = SegmentKind::kTransit;
-  int task = -1;                       // index of the task (script order) it serves
-  std::vector<ArmGrasp> moving_arms;   // arms whose joints change in this segment
-  GraspAssignment assignment;          // the assignment held (transfer) or reached for (transit)
-  std::vector<ObjectHold> holds;       // per object: held or resting, constant over the segment
-  std::vector<PlanWaypoint> path;      // at least 2 waypoints; path[0] = previous segment's last
+  int task = -1;                      // index of the task (script order) it serves
+  std::vector<ArmGrasp> moving_arms;  // arms whose joints change in this segment
+  GraspAssignment assignment;         // the assignment held (transfer) or reached for (transit)
+  std::vector<ObjectHold> holds;      // per object: held or resting, constant over the segment
+  std::vector<PlanWaypoint> path;     // at least 2 waypoints; path[0] = previous segment's last
 };
 
 // What planning cost.
@@ -108,17 +109,19 @@ struct PlanStats {
   double total_s = 0;                 // everything
   std::int64_t collision_checks = 0;  // state collision queries
   std::int64_t ik_calls = 0;          // IK solves
+  int layers = 0;                     // transfer layers over all tasks
+  std::int64_t transit_plans = 0;     // transit paths planned (cache misses)
 };
 
 // The whole plan of a shot.
 struct ManipulationPlan {
-  Status status;                           // success, or the failed stage's message
-  std::vector<PlanMechanism> mechanisms;   // every actor
-  std::vector<std::string> objects;        // every movable object's name
-  std::vector<PlanSegment> segments;       // in time order
-  std::vector<PlanEvent> events;           // grasps and releases in time order
-  PlanStats stats;                         // costs
-  std::uint64_t seed = 1;                  // the seed it was planned with
+  Status status;                          // success, or the failed stage's message
+  std::vector<PlanMechanism> mechanisms;  // every actor
+  std::vector<std::string> objects;       // every movable object's name
+  std::vector<PlanSegment> segments;      // in time order
+  std::vector<PlanEvent> events;          // grasps and releases in time order
+  PlanStats stats;                        // costs
+  std::uint64_t seed = 1;                 // the seed it was planned with
 };
 
 }  // namespace intent::planner

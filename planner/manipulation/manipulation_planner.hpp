@@ -1,0 +1,48 @@
+#pragma once
+// The manipulation planner (Koga et al. 1994 §3.2; DESIGN.md "The paper's algorithm";
+// docs/manipulation.md): for every task in order,
+//  1. the feasible grasp assignments at the object's pose (grasp_assignments.hpp);
+//  2. the object path with assignment lists, the modified RPP (object_path_search.hpp), lifted
+//     off its support first and lowered onto it last;
+//  3. the path cut at the list resets into layers; one assignment per layer chosen depth-first,
+//     with transit paths planned lazily (RRT-Connect, shortcut-smoothed, re-validated): from the
+//     current configuration to the first grasp, between layers a regrasp sequence found
+//     breadth-first over single-arm changes (at least one arm always holding, no two arms on
+//     one grasp effector), and at the end the release; a failed transit marks that edge and the
+//     search goes on; every transfer piece passes the MotionValidator with the object held;
+//  4. the world carried over to the next task.
+
+#include <cstdint>
+
+#include "planner/collision/motion_validator.hpp"
+#include "planner/manipulation/object_path_search.hpp"
+#include "planner/manipulation/plan.hpp"
+#include "planner/manipulation/problem.hpp"
+
+namespace intent::planner {
+
+// Settings of planManipulation, each with its unit and default.
+struct ManipulationSettings {
+  std::uint64_t seed = 1;          // one seed for the whole run: same seed, same plan
+  double time_limit_s = 30.0;      // wall-clock budget for all tasks together (s)
+  ObjectPathSettings object_path;  // grid step (m), IK-continuity threshold (rad), sliding, RPP K/T
+  double lift_m = 0.03;            // lift off / lower onto a support, straight up/down (m)
+  double pick_up_height_m = 0.15;  // `pick up`: how high above its support the object ends (m)
+  int regrasp_depth = 4;           // most single-arm changes in one regrasp sequence
+  int regrasp_options_per_arm = 12;     // intermediate grasps considered per arm in a regrasp
+  int layer_candidates = 24;            // assignments tried per layer in the depth-first search
+  double transit_time_s = 1.0;          // RRT-Connect budget per transit (s)
+  std::int64_t transit_iterations = 0;  // RRT-Connect iteration cap per transit (0: none)
+  int smoothing_shortcuts = 60;         // random shortcuts per smoothed transit
+  MotionValidatorSettings validator;    // resolution of every motion check (m)
+  SwivelTracking swivel;                // how the chair follows the object
+};
+
+// Plans every task of `problem` in order. On failure plan.status says which task and which
+// stage failed: no feasible initial grasp, object path, layer N, transit to assignment A,
+// regrasp between layers N and N+1, release, the goal itself. Never throws for an unsolvable
+// problem; throws std::invalid_argument for a malformed one.
+ManipulationPlan planManipulation(const ManipulationProblem& problem,
+                                  const ManipulationSettings& settings = {});
+
+}  // namespace intent::planner
