@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <charconv>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <system_error>
@@ -10,6 +11,7 @@
 #include "app/diagnostic.hpp"
 #include "app/did_you_mean.hpp"
 #include "app/render_shot.hpp"
+#include "app/synthetic_animation.hpp"
 #include "app/task_script.hpp"
 
 namespace intent::app {
@@ -47,15 +49,27 @@ const char* const kCheckHelp =
     "On success prints a one-line summary (exit 0); --verbose lists every entry and task.\n";
 
 const char* const kRenderHelp =
-    "usage: intent render TASK.yaml -o DIR [--frames A-B] [--size WxH] [--fps N] [-q] [-v]\n"
+    "usage: intent render TASK.yaml -o DIR [--frames A-B] [--size WxH] [--fps N]\n"
+    "                     [--quality preview|final] [--resume] [--video FILE.mp4]\n"
+    "                     [--contact-sheet FILE.png] [--synthetic SECONDS] [-q] [-v]\n"
     "\n"
     "Validates TASK.yaml as 'intent check' does, then renders its frames to\n"
     "DIR/<name>.####.png (each file written atomically). On invalid input nothing is created.\n"
     "\n"
-    "  -o, --output DIR  the folder for the frames (created if missing)\n"
-    "  --frames A-B      render frames A to B (1-based, inclusive; N = one frame); default 1-1\n"
-    "  --size WxH        image size in pixels; default 1280x720\n"
-    "  --fps N           override the script's frame rate (1-240)\n";
+    "  -o, --output DIR        the folder for the frames (created if missing); may be left\n"
+    "                          out when --video or --contact-sheet is given\n"
+    "  --frames A-B            render frames A to B (1-based, inclusive; N = one frame);\n"
+    "                          default every frame of the shot\n"
+    "  --size WxH              image size in pixels; default 1280x720\n"
+    "  --fps N                 override the script's frame rate (1-240)\n"
+    "  --quality Q             final (4x MSAA, 2048 shadow map; default) or preview\n"
+    "                          (no MSAA, 1024 shadow map)\n"
+    "  --resume                keep frames already complete in DIR, render the rest\n"
+    "  --video FILE.mp4        also encode the frames as H.264 (ffmpeg, yuv420p, the fps)\n"
+    "  --contact-sheet FILE    also write a grid of 12 evenly spaced, numbered frames\n"
+    "  --synthetic SECONDS     animate a synthetic rehearsal motion of that length (arms,\n"
+    "                          fingers, chair, robot joints, objects) instead of the rest\n"
+    "                          pose: tests the render path until plans are rendered\n";
 
 // A usage error: "intent: error: ..." plus the command's help pointer, exit 2.
 [[noreturn]] void usageError(const std::string& message) {
@@ -188,13 +202,26 @@ void checkOutputFolder(const fs::path& output) {
                "' is not writable");
 }
 
-ExitCode runRender(const std::vector<std::string>& rest, Console& console) {
+ExitCode runRender(const std::vector<std::string>& all_args, Console& console) {
+  // --resume is the render command's one flag; the rest take values.
+  std::vector<std::string> rest;
+  bool resume = false;
+  for (const std::string& arg : all_args) {
+    if (arg == "--resume")
+      resume = true;
+    else
+      rest.push_back(arg);
+  }
   const Arguments args = parseArguments("render", rest,
                                         {{"-o", "--output"},
                                          {"--output", "--output"},
                                          {"--frames", "--frames"},
                                          {"--size", "--size"},
-                                         {"--fps", "--fps"}});
+                                         {"--fps", "--fps"},
+                                         {"--quality", "--quality"},
+                                         {"--video", "--video"},
+                                         {"--contact-sheet", "--contact-sheet"},
+                                         {"--synthetic", "--synthetic"}});
   if (args.help) {
     console.result(kRenderHelp);
     return ExitCode::kSuccess;
@@ -203,9 +230,24 @@ ExitCode runRender(const std::vector<std::string>& rest, Console& console) {
 
   // Every option is checked before the script, and the script before anything is created.
   RenderRequest request;
-  if (!args.values.count("--output")) usageError("'intent render' needs an output folder: -o DIR");
-  request.output_dir = args.values.at("--output");
-  if (request.output_dir.empty()) usageError("the output folder (-o) is empty");
+  request.resume = resume;
+  if (args.values.count("--video")) {
+    request.video = args.values.at("--video");
+    if (request.video.extension() != ".mp4")
+      usageError("--video '" + request.video.string() + "' must name an .mp4 file");
+  }
+  if (args.values.count("--contact-sheet")) {
+    request.contact_sheet = args.values.at("--contact-sheet");
+    if (request.contact_sheet.extension() != ".png")
+      usageError("--contact-sheet '" + request.contact_sheet.string() + "' must name a .png file");
+  }
+  if (args.values.count("--output")) {
+    request.output_dir = args.values.at("--output");
+    if (request.output_dir.empty()) usageError("the output folder (-o) is empty");
+  } else if (request.video.empty() && request.contact_sheet.empty()) {
+    usageError("'intent render' needs an output folder: -o DIR");
+  }
+  if (resume && request.output_dir.empty()) usageError("--resume needs the output folder (-o)");
   if (args.values.count("--frames")) {
     const auto range = parseFrameRange(args.values.at("--frames"));
     if (!range)
@@ -229,21 +271,62 @@ ExitCode runRender(const std::vector<std::string>& rest, Console& console) {
       usageError("--fps '" + args.values.at("--fps") + "' must be a whole number from 1 to 240");
     fps = value;
   }
-  checkOutputFolder(request.output_dir);
+  if (args.values.count("--quality")) {
+    const std::string& quality = args.values.at("--quality");
+    if (quality == "preview")
+      request.quality = RenderQuality::kPreview;
+    else if (quality == "final")
+      request.quality = RenderQuality::kFinal;
+    else
+      usageError("--quality '" + quality + "' must be preview or final" +
+                 didYouMean(quality, {"preview", "final"}));
+  }
+  std::optional<double> synthetic_s;
+  if (args.values.count("--synthetic")) {
+    const std::string& text = args.values.at("--synthetic");
+    char* end = nullptr;
+    const double seconds = std::strtod(text.c_str(), &end);
+    if (text.empty() || end != text.c_str() + text.size() || !(seconds > 0) || seconds > 3600)
+      usageError("--synthetic '" + text + "' must be a duration in seconds, above 0 and at most 3600");
+    synthetic_s = seconds;
+  }
+  for (const fs::path& file : {request.video, request.contact_sheet}) {
+    std::error_code ec;
+    const fs::path folder = fs::absolute(file, ec).parent_path();
+    if (!file.empty() && (!fs::is_directory(folder, ec) || access(folder.c_str(), W_OK) != 0))
+      usageError("'" + file.string() + "' cannot be written: '" + folder.string() +
+                 "' is not a writable folder");
+  }
+  if (!request.output_dir.empty()) checkOutputFolder(request.output_dir);
 
   Shot shot = compileAndReport(script, console);
   if (fps) shot.fps = *fps;
-
-  const int total = request.last_frame - request.first_frame + 1;
+  // The seam: the planned, timed and bound animation goes here once the planner exists.
+  const ShotScene scene = loadShotScene(shot);
+  const engine::Animation animation = synthetic_s
+                                          ? syntheticAnimation(shot, scene, *synthetic_s, shot.fps)
+                                          : stillAnimation(shot.fps);
+  const int last = request.last_frame == 0
+                       ? (animation.tracks.empty() ? request.first_frame : animation.frame_count)
+                       : request.last_frame;
+  const int total = std::max(0, last - request.first_frame + 1);
   console.detail("intent: rendering " + plural(static_cast<size_t>(total), "frame") + " at " +
                  std::to_string(request.width) + "x" + std::to_string(request.height) + " into " +
                  request.output_dir.string());
   Progress progress(console, "render", total);
+  progress.showRate("frames");
   progress.update(0);
-  renderShot(shot, request, [&](int done, int) { progress.update(done); });
+  const RenderReport report =
+      renderShot(shot, scene, animation, request, [&](int done, int) { progress.update(done); });
   progress.finish();
-  console.result("intent: wrote " + plural(static_cast<size_t>(total), "frame") + " to " +
-                 (request.output_dir / (shot.name + ".####.png")).string());
+  std::string wrote = "intent: wrote " + plural(static_cast<size_t>(report.rendered), "frame");
+  if (report.skipped > 0)
+    wrote += " (kept " + plural(static_cast<size_t>(report.skipped), "complete frame") + ")";
+  if (!request.output_dir.empty())
+    wrote += " to " + (request.output_dir / (shot.name + ".####.png")).string();
+  if (!request.video.empty()) wrote += "; video " + request.video.string();
+  if (!request.contact_sheet.empty()) wrote += "; contact sheet " + request.contact_sheet.string();
+  console.result(wrote);
   return ExitCode::kSuccess;
 }
 

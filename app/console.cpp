@@ -71,7 +71,12 @@ void Progress::draw(int done) {
   if (!console_.showsProgress()) return;
   const double elapsed =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  const std::string line = format(label_, done, total_, elapsed);
+  std::string line = format(label_, done, total_, elapsed);
+  if (!rate_unit_.empty() && done > 0 && elapsed > 0) {
+    char rate[64];
+    std::snprintf(rate, sizeof rate, "  %.1f %s/s", done / elapsed, rate_unit_.c_str());
+    line += rate;
+  }
   console_.progressStream() << '\r' << line << std::flush;
   drawn_ = done;
   console_.setProgressLineWidth(line.size());

@@ -61,6 +61,8 @@ class Progress {
   void update(int done);
   // Draws the final state and ends the line.
   void finish();
+  // Also shows the mean rate, "12.3 frames/s", after the counts (unit "frames").
+  void showRate(std::string unit) { rate_unit_ = std::move(unit); }
 
   // The bar as it is drawn for `done` of `total` after `elapsed_s` seconds (for tests).
   static std::string format(const std::string& label, int done, int total, double elapsed_s);
@@ -76,6 +78,7 @@ class Progress {
   int done_ = 0;
   int drawn_ = -1;  // the count last drawn; -1 = none yet
   bool finished_ = false;
+  std::string rate_unit_;  // empty = no rate shown
   std::chrono::steady_clock::time_point start_;
   std::chrono::steady_clock::time_point last_draw_;
 };

@@ -2,136 +2,17 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <map>
+#include <memory>
+#include <optional>
 #include <system_error>
 
-#include "app/urdf.hpp"
-#include "engine/assets/model.hpp"
-#include "engine/assets/primitives.hpp"
+#include "engine/media/atomic_file.hpp"
+#include "engine/media/contact_sheet.hpp"
 #include "engine/media/frame_writer.hpp"
-#include "engine/render/renderer.hpp"
+#include "engine/media/video_writer.hpp"
 
 namespace intent::app {
 namespace {
-
-engine::Model loadOrReport(const std::filesystem::path& file, const SourceLocation& where) {
-  try {
-    return engine::loadModel(file);
-  } catch (const engine::AssetError& e) {
-    throw InputError(where, e.what());
-  }
-}
-
-Eigen::Affine3f toFloat(const Eigen::Isometry3d& pose) {
-  return Eigen::Affine3f(pose.matrix().cast<float>());
-}
-
-// One loaded model and where it stands.
-struct Placed {
-  engine::Model model;
-  Eigen::Affine3f world_from_model;
-};
-
-// A URDF visual shape as a model in its link's frame (meshes from file, primitives built).
-engine::Model visualModel(const UrdfGeometry& geometry, const ActorSpec& actor) {
-  const Eigen::Vector3f size = geometry.size.cast<float>();
-  switch (geometry.kind) {
-    case UrdfGeometry::Kind::kMesh: {
-      engine::Model model = loadOrReport(geometry.mesh_path, actor.where);
-      // The mesh's scale applies in the link frame, under the visual's origin.
-      model.nodes[0].rest =
-          Eigen::Affine3f(Eigen::Scaling(Eigen::Vector3f(geometry.scale.cast<float>()))) *
-          model.nodes[0].rest;
-      return model;
-    }
-    case UrdfGeometry::Kind::kBox:
-      return engine::makeModel({engine::makeBox(size)}, {{0.7f, 0.7f, 0.72f}}, "box");
-    case UrdfGeometry::Kind::kCylinder: {  // URDF cylinders are centred on the origin along z
-      engine::Mesh mesh = engine::makeCylinder(size.x(), size.y());
-      for (auto& p : mesh.positions) p.z() -= 0.5f * size.y();
-      return engine::makeModel({mesh}, {{0.7f, 0.7f, 0.72f}}, "cylinder");
-    }
-    case UrdfGeometry::Kind::kSphere:
-      return engine::makeModel({engine::makeSphere(size.x())}, {{0.7f, 0.7f, 0.72f}}, "sphere");
-  }
-  return {};
-}
-
-// Every visual of a URDF robot, placed by forward kinematics at its rest configuration:
-// the script's explicit joint values, else the zero configuration (the shipped arm's
-// "vertical" non-obstructive pose), clamped into the joint limits.
-void appendRobotLinks(const ActorSpec& actor, std::vector<Placed>& placed) {
-  const UrdfRobot robot = parseUrdfFile(actor.urdf.string());
-  const planner::KinematicTree tree = toKinematicTree(robot);
-  Eigen::VectorXd q = Eigen::VectorXd::Zero(tree.dof());
-  if (static_cast<int>(actor.rest_joints_rad.size()) == tree.dof())
-    q = Eigen::Map<const Eigen::VectorXd>(actor.rest_joints_rad.data(), tree.dof());
-  q = tree.clampToLimits(q);
-  std::vector<Eigen::Isometry3d> world_from_link;
-  tree.forwardKinematics(q, world_from_link, actor.world_from_base);
-  for (const UrdfLink& link : robot.links) {
-    const int index = tree.findLink(link.name);
-    if (index < 0) continue;
-    for (const UrdfGeometry& visual : link.visuals) {
-      engine::Model model = visualModel(visual, actor);
-      for (engine::Material& material : model.materials)
-        material.base_color = visual.color.cast<float>();
-      if (model.materials.empty()) {
-        engine::Material material;
-        material.base_color = visual.color.cast<float>();
-        model.materials.push_back(material);
-        for (engine::Mesh& mesh : model.meshes) mesh.material = 0;
-      }
-      placed.push_back(
-          {std::move(model), toFloat(world_from_link[static_cast<size_t>(index)] * visual.origin)});
-    }
-  }
-}
-
-// Loads every model of the shot (props, humanoid actors, objects) before anything is
-// written. Objects placed on a surface whose height the script left open are lifted onto
-// the top of that prop's bounds.
-std::vector<Placed> loadShotModels(const Shot& shot) {
-  std::vector<Placed> placed;
-  std::map<std::string, float> prop_top_world;  // prop name -> world z of its top
-  for (const PropSpec& prop : shot.props) {
-    Placed p{loadOrReport(prop.asset, prop.where), toFloat(prop.world_from_prop)};
-    const auto bounds = engine::modelBounds(p.model, engine::Pose(p.model).worldTransforms());
-    float top = -1e30f;
-    for (int c = 0; c < 8; ++c)
-      top = std::max(
-          top, (p.world_from_model * bounds.corner(static_cast<Eigen::AlignedBox3f::CornerType>(c)))
-                   .z());
-    prop_top_world[prop.name] = top;
-    placed.push_back(std::move(p));
-  }
-  for (const ActorSpec& actor : shot.actors) {
-    // Humanoids stand in their asset's rest pose, robots in their rest configuration, until
-    // a plan poses them.
-    if (!actor.asset.empty())
-      placed.push_back({loadOrReport(actor.asset, actor.where), toFloat(actor.world_from_base)});
-    if (!actor.urdf.empty()) appendRobotLinks(actor, placed);
-  }
-  for (const ObjectSpec& object : shot.objects) {
-    Placed p{loadOrReport(object.asset, object.where), toFloat(object.world_from_object)};
-    if (!object.support_height_known) {
-      // Rest the object's lowest point on the support's top.
-      const auto it = prop_top_world.find(object.support);
-      if (it == prop_top_world.end())
-        throw InputError(object.where, "object '" + object.name + "' rests on '" + object.support +
-                                           "', which is not a prop of this scene");
-      const auto bounds = engine::modelBounds(p.model, engine::Pose(p.model).worldTransforms());
-      float bottom = 1e30f;
-      for (int c = 0; c < 8; ++c)
-        bottom = std::min(bottom, (p.world_from_model *
-                                   bounds.corner(static_cast<Eigen::AlignedBox3f::CornerType>(c)))
-                                      .z());
-      p.world_from_model.pretranslate(Eigen::Vector3f(0, 0, it->second - bottom));
-    }
-    placed.push_back(std::move(p));
-  }
-  return placed;
-}
 
 std::string frameName(const Shot& shot, int frame) {
   char number[16];
@@ -139,22 +20,127 @@ std::string frameName(const Shot& shot, int frame) {
   return shot.name + "." + number + ".png";
 }
 
+// Poses every instance at any frame of the animation.
+class AnimatedScene {
+ public:
+  AnimatedScene(const ShotScene& scene, const engine::Animation& animation,
+                std::vector<engine::ModelHandle> handles)
+      : scene_(scene), animation_(animation), tracks_(scene.instances.size()) {
+    for (size_t t = 0; t < animation.tracks.size(); ++t) {
+      const engine::AnimationTrack& track = animation.tracks[t];
+      if (track.instance < 0 || track.instance >= static_cast<int>(scene.instances.size()))
+        throw std::invalid_argument("animation track " + std::to_string(t) + " names instance " +
+                                    std::to_string(track.instance) + " of " +
+                                    std::to_string(scene.instances.size()));
+      if (static_cast<int>(track.samples.size()) != animation.frame_count)
+        throw std::invalid_argument("animation track " + std::to_string(t) + " has " +
+                                    std::to_string(track.samples.size()) + " samples, not " +
+                                    std::to_string(animation.frame_count));
+      tracks_[static_cast<size_t>(track.instance)].push_back(&track);
+    }
+    for (size_t i = 0; i < scene.instances.size(); ++i) {
+      engine::SceneInstance instance;
+      instance.model = handles[i];
+      instance.world_from_model = scene.instances[i].world_from_model;
+      instance.still = tracks_[i].empty();
+      if (instance.still)
+        instance.node_transforms = engine::Pose(modelOf(i)).worldTransforms();  // computed once
+      frame_.instances.push_back(std::move(instance));
+    }
+  }
+
+  bool moving(size_t instance) const { return !tracks_[instance].empty(); }
+
+  // The scene at frame f (1-based); still instances keep their one pose.
+  const engine::Scene& at(int frame) {
+    const size_t sample =
+        static_cast<size_t>(std::clamp(frame, 1, std::max(1, animation_.frame_count)) - 1);
+    for (size_t i = 0; i < frame_.instances.size(); ++i) {
+      if (tracks_[i].empty()) continue;
+      engine::SceneInstance& instance = frame_.instances[i];
+      instance.world_from_model = scene_.instances[i].world_from_model;
+      engine::Pose pose(modelOf(i));
+      for (const engine::AnimationTrack* track : tracks_[i]) {
+        const Eigen::Affine3f value = track->samples[sample].matrix();
+        if (track->node < 0)
+          instance.world_from_model = value;
+        else
+          pose.setLocal(track->node, value);
+      }
+      instance.node_transforms = pose.worldTransforms();
+    }
+    return frame_;
+  }
+
+  engine::Scene& scene() { return frame_; }
+
+ private:
+  const engine::Model& modelOf(size_t instance) const {
+    return scene_.models[static_cast<size_t>(scene_.instances[instance].model)];
+  }
+
+  const ShotScene& scene_;
+  const engine::Animation& animation_;
+  std::vector<std::vector<const engine::AnimationTrack*>> tracks_;
+  engine::Scene frame_;
+};
+
 }  // namespace
 
-void renderShot(const Shot& shot, const RenderRequest& request, const FrameProgress& progress) {
-  if (request.first_frame < 1 || request.last_frame < request.first_frame)
-    throw InputError({}, "--frames must be A-B with 1 <= A <= B, not " +
-                             std::to_string(request.first_frame) + "-" +
-                             std::to_string(request.last_frame));
-  // Everything that can fail on input or on this machine happens before the folder exists.
-  std::vector<Placed> placed = loadShotModels(shot);
+engine::RenderSettings renderSettings(RenderQuality quality, int width, int height) {
   engine::RenderSettings settings;
-  settings.width = request.width;
-  settings.height = request.height;
-  engine::Renderer renderer(settings);
-  engine::Scene scene;
-  for (const Placed& p : placed)
-    scene.instances.push_back({renderer.upload(p.model), p.world_from_model, {}});
+  settings.width = width;
+  settings.height = height;
+  if (quality == RenderQuality::kPreview) {
+    settings.msaa_samples = 1;
+    settings.shadow_map_size = 1024;
+  }
+  return settings;
+}
+
+engine::Animation stillAnimation(double fps) {
+  engine::Animation animation;
+  animation.fps = fps;
+  animation.frame_count = 1;
+  return animation;
+}
+
+RenderReport renderShot(const Shot& shot, const ShotScene& scene,
+                        const engine::Animation& animation, const RenderRequest& request,
+                        const FrameProgress& progress) {
+  const bool still = animation.tracks.empty();
+  const int shot_frames = std::max(1, animation.frame_count);
+  const int first = request.first_frame;
+  const int last =
+      request.last_frame == 0 ? std::max(first, still ? first : shot_frames) : request.last_frame;
+  if (first < 1 || last < first)
+    throw InputError({}, "--frames must be A-B with 1 <= A <= B, not " + std::to_string(first) +
+                             "-" + std::to_string(last));
+  if (!still && last > shot_frames)
+    throw InputError({}, "--frames " + std::to_string(first) + "-" + std::to_string(last) +
+                             " is outside the shot, which has frames 1-" +
+                             std::to_string(shot_frames));
+  if (request.output_dir.empty() && request.video.empty() && request.contact_sheet.empty())
+    throw InputError({}, "nothing to write: give an output folder, a video or a contact sheet");
+
+  // Everything that can fail on input or on this machine happens before a file exists.
+  engine::Renderer renderer(renderSettings(request.quality, request.width, request.height));
+  std::vector<engine::ModelHandle> handles;
+  for (const engine::ShotInstance& instance : scene.instances)
+    handles.push_back(renderer.upload(scene.models[static_cast<size_t>(instance.model)]));
+  AnimatedScene animated(scene, animation, handles);
+
+  // Bounds of the whole shot: still instances once, moving ones at every frame (not only the
+  // range asked for, so a range frames and lights exactly as the full render does).
+  Eigen::AlignedBox3f shot_bounds;
+  for (size_t i = 0; i < scene.instances.size(); ++i)
+    if (!animated.moving(i)) shot_bounds.extend(renderer.bounds(animated.scene().instances[i]));
+  for (int f = 1; f <= (still ? 1 : shot_frames); ++f) {
+    const engine::Scene& frame = animated.at(f);
+    for (size_t i = 0; i < frame.instances.size(); ++i)
+      if (animated.moving(i)) shot_bounds.extend(renderer.bounds(frame.instances[i]));
+  }
+  animated.scene().light_bounds = shot_bounds;
 
   engine::Camera camera;
   const float aspect = static_cast<float>(request.width) / static_cast<float>(request.height);
@@ -163,27 +149,70 @@ void renderShot(const Shot& shot, const RenderRequest& request, const FrameProgr
     camera.look_at = shot.camera->look_at.cast<float>();
     camera.vertical_fov_rad = static_cast<float>(shot.camera->vertical_fov_rad);
     const float distance = (camera.position - camera.look_at).norm();
-    const float radius = 0.5f * renderer.bounds(scene).diagonal().norm();
+    const float radius = 0.5f * shot_bounds.diagonal().norm();
     camera.near_m = std::max(0.01f, std::min(0.1f, 0.1f * distance));
     camera.far_m = distance + 40 * std::max(radius, 1.0f);
   } else {
-    camera =
-        engine::frameBounds(renderer.bounds(scene), aspect, Eigen::Vector3f(1.0f, -1.3f, 0.75f));
+    camera = engine::frameBounds(shot_bounds, aspect, Eigen::Vector3f(1.0f, -1.3f, 0.75f));
   }
 
-  std::error_code ec;
-  std::filesystem::create_directories(request.output_dir, ec);
-  if (ec)
-    throw InputError(
-        {}, "cannot create output folder " + request.output_dir.string() + ": " + ec.message());
-  engine::FrameWriter writer;
-  const int total = request.last_frame - request.first_frame + 1;
-  for (int frame = request.first_frame; frame <= request.last_frame; ++frame) {
-    // Frame f is at t = (f - 1) / fps; with no plan yet the scene is still.
-    writer.push(request.output_dir / frameName(shot, frame), renderer.render(scene, camera));
-    if (progress) progress(frame - request.first_frame + 1, total);
+  if (!request.output_dir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(request.output_dir, ec);
+    if (ec)
+      throw InputError(
+          {}, "cannot create output folder " + request.output_dir.string() + ": " + ec.message());
   }
-  writer.finish();
+  std::unique_ptr<engine::VideoWriter> video;
+  if (!request.video.empty())
+    video = std::make_unique<engine::VideoWriter>(request.video, request.width, request.height,
+                                                  animation.fps);
+  std::vector<int> sheet_frames;
+  if (!request.contact_sheet.empty())
+    sheet_frames = engine::contactSheetFrames(first, last, request.contact_sheet_frames);
+  std::vector<engine::ContactSheetEntry> sheet;
+
+  RenderReport report;
+  report.first_frame = first;
+  report.last_frame = last;
+  std::optional<engine::FrameWriter> writer;
+  if (!request.output_dir.empty()) writer.emplace();
+  const int total = last - first + 1;
+  for (int frame = first; frame <= last; ++frame) {
+    const std::filesystem::path path = request.output_dir.empty()
+                                           ? std::filesystem::path()
+                                           : request.output_dir / frameName(shot, frame);
+    const bool wanted_on_sheet =
+        std::binary_search(sheet_frames.begin(), sheet_frames.end(), frame);
+    engine::Image image;
+    if (request.resume && !path.empty() &&
+        engine::isCompleteImage(path, request.width, request.height)) {
+      ++report.skipped;
+      if (video || wanted_on_sheet) image = engine::readImage(path);
+    } else {
+      image = renderer.render(animated.at(frame), camera);
+      ++report.rendered;
+      if (writer) {
+        if (video || wanted_on_sheet)
+          writer->push(path, image);
+        else
+          writer->push(path, std::move(image));
+      }
+    }
+    if (video) video->push(image);
+    if (wanted_on_sheet) sheet.push_back({frame, std::move(image)});
+    if (progress) progress(frame - first + 1, total);
+  }
+  if (writer) writer->finish();
+  if (video) video->finish();
+  if (!sheet.empty()) engine::writePng(request.contact_sheet, engine::composeContactSheet(sheet));
+  return report;
+}
+
+RenderReport renderShot(const Shot& shot, const RenderRequest& request,
+                        const FrameProgress& progress) {
+  const ShotScene scene = loadShotScene(shot);
+  return renderShot(shot, scene, stillAnimation(shot.fps), request, progress);
 }
 
 }  // namespace intent::app

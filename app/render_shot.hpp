@@ -1,28 +1,71 @@
 #pragma once
-// Renders a compiled shot's frames to PNG files (the `intent render` command's work).
+// Renders a compiled shot's frames (the `intent render` command's work): PNG frames, an
+// H.264 video and a contact sheet, from the shot's engine::Animation.
+//
+// The seam for the pipeline: renderShot takes the Animation from its caller. The CLI passes the
+// one bound from the plan (plan -> time -> bind) once that exists, `--synthetic SECONDS`'s
+// rehearsal motion (app/synthetic_animation.hpp) before, or stillAnimation() - the scene at
+// rest - when there is neither.
 
 #include <filesystem>
 #include <functional>
 
 #include "app/shot.hpp"
+#include "app/shot_scene.hpp"
+#include "engine/animation/animation.hpp"
+#include "engine/render/renderer.hpp"
 
 namespace intent::app {
 
-// Which frames to render, where, and how large.
-struct RenderRequest {
-  std::filesystem::path output_dir;  // frames go to output_dir/<shot.name>.####.png
-  int first_frame = 1;               // 1-based, inclusive
-  int last_frame = 1;                // inclusive
-  int width = 1280;                  // [px]
-  int height = 720;                  // [px]
+// How much the renderer does per frame.
+enum class RenderQuality {
+  kPreview,  // the playblast: no MSAA, a 1024 shadow map
+  kFinal,    // 4x MSAA, 2048 shadow map with PCF
 };
 
-// Called after each frame is rendered and handed to the PNG writer: (frames done, total).
+// Which frames to render, where, how large and how well.
+struct RenderRequest {
+  std::filesystem::path output_dir;  // frames go to output_dir/<shot.name>.####.png; empty = none
+  int first_frame = 1;               // 1-based, inclusive
+  int last_frame = 0;                // inclusive; 0 = the shot's last frame
+  int width = 1280;                  // [px]
+  int height = 720;                  // [px]
+  RenderQuality quality = RenderQuality::kFinal;
+  bool resume = false;                  // keep frames already complete in output_dir
+  std::filesystem::path video;          // H.264 .mp4 of the frames; empty = none
+  std::filesystem::path contact_sheet;  // PNG grid of evenly spaced frames; empty = none
+  int contact_sheet_frames = 12;        // thumbnails on the sheet
+};
+
+// What a render did.
+struct RenderReport {
+  int first_frame = 0, last_frame = 0;  // the range covered
+  int rendered = 0;                     // frames drawn
+  int skipped = 0;                      // frames kept from an earlier run (--resume)
+};
+
+// Called after each frame is done (drawn, or found complete): (frames done, total).
 using FrameProgress = std::function<void(int done, int total)>;
 
-// Loads every asset first (throwing InputError naming the file and assimp's reason, before
-// anything is written), then creates output_dir and writes each frame atomically.
-// Throws engine::GpuError when no OpenGL context can be made.
-void renderShot(const Shot& shot, const RenderRequest& request, const FrameProgress& progress = {});
+// The renderer settings of a quality at a size.
+engine::RenderSettings renderSettings(RenderQuality quality, int width, int height);
+
+// The shot at rest: one frame, no tracks. Without tracks every frame shows the same picture,
+// so any frame range may be asked of it.
+engine::Animation stillAnimation(double fps);
+
+// Renders frames [first_frame, last_frame] of `animation` over `scene`. The camera is the
+// script's, else one framing every instance's bounds over ALL frames of the animation; the
+// key light's frustum is fitted once to those bounds (no shimmering; a frame range gives the
+// same pixels as the same frames of a full render). Validates the request (InputError) and
+// makes the GL context (engine::GpuError) before anything is created; every file is written
+// atomically. Throws engine::VideoError when ffmpeg fails.
+RenderReport renderShot(const Shot& shot, const ShotScene& scene,
+                        const engine::Animation& animation, const RenderRequest& request,
+                        const FrameProgress& progress = {});
+
+// loadShotScene + stillAnimation + the above.
+RenderReport renderShot(const Shot& shot, const RenderRequest& request,
+                        const FrameProgress& progress = {});
 
 }  // namespace intent::app

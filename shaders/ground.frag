@@ -11,12 +11,14 @@ uniform vec3 u_camera_position;
 uniform vec2 u_shadow_texel;
 uniform vec3 u_background;
 uniform float u_fade_radius;
+uniform bool u_shadowed;  // false: no shadow map this frame
 
 out vec4 out_color;
 
 float keyLightVisibility() {
   vec3 coord = (v_light_clip.xyz / v_light_clip.w) * 0.5 + 0.5;
-  if (any(lessThan(coord.xy, vec2(0.0))) || any(greaterThan(coord.xy, vec2(1.0))) || coord.z > 1.0)
+  if (!u_shadowed || any(lessThan(coord.xy, vec2(0.0))) || any(greaterThan(coord.xy, vec2(1.0))) ||
+      coord.z > 1.0)
     return 1.0;
   float lit = 0.0;
   const vec2 taps[4] = vec2[](vec2(-0.7, -0.3), vec2(0.3, -0.7), vec2(0.7, 0.3), vec2(-0.3, 0.7));

@@ -1,6 +1,9 @@
 #version 450 core
 // Main pass for meshes: base colour (x texture) lit by a shadowed key light, a sky/ground
 // hemisphere fill and a rim light; written linear into an sRGB framebuffer.
+// Variants: ALPHA_TEST discards texels under 5% alpha (cut-out textures; the others have no
+// discard, so the depth test can reject hidden fragments before they are shaded); BLEND
+// writes premultiplied colour for transparent materials (glass), blended over what is drawn.
 
 in vec3 v_world_position;
 in vec3 v_world_normal;
@@ -16,6 +19,7 @@ uniform vec3 u_light_to;            // unit vector towards the key light
 uniform float u_light_intensity;
 uniform vec3 u_camera_position;
 uniform vec2 u_shadow_texel;        // 1 / shadow map size
+uniform bool u_shadowed;            // false: no shadow map this frame (preview without shadows)
 
 out vec4 out_color;
 
@@ -24,7 +28,8 @@ out vec4 out_color;
 float keyLightVisibility(vec3 normal) {
   vec3 ndc = v_light_clip.xyz / v_light_clip.w;
   vec3 coord = ndc * 0.5 + 0.5;
-  if (any(lessThan(coord.xy, vec2(0.0))) || any(greaterThan(coord.xy, vec2(1.0))) || coord.z > 1.0)
+  if (!u_shadowed || any(lessThan(coord.xy, vec2(0.0))) || any(greaterThan(coord.xy, vec2(1.0))) ||
+      coord.z > 1.0)
     return 1.0;
   // Slope-scaled bias against acne on surfaces grazing the light.
   float cos_light = clamp(dot(normal, u_light_to), 0.0, 1.0);
@@ -38,7 +43,9 @@ float keyLightVisibility(vec3 normal) {
 
 void main() {
   vec4 base = u_textured ? u_base_color * texture(u_base_texture, v_uv) : u_base_color;
+#ifdef ALPHA_TEST
   if (base.a < 0.05) discard;
+#endif
   vec3 normal = normalize(v_world_normal);
   vec3 to_eye = normalize(u_camera_position - v_world_position);
   if (dot(normal, to_eye) < 0.0) normal = -normal;  // two-sided: thin props show both faces
@@ -60,5 +67,13 @@ void main() {
                key * specular;
   // Gentle filmic shoulder so highlights roll off instead of clipping.
   color = color / (1.0 + 0.15 * color);
+#ifdef BLEND
+  // Premultiplied: the surface covers `a` of what is behind it; highlights add on top.
+  vec3 lit = base.rgb * (key * diffuse + hemisphere * 0.5 + vec3(0.75, 0.8, 0.9) * rim);
+  lit = lit / (1.0 + 0.15 * lit);
+  vec3 highlight = key * specular;
+  out_color = vec4(lit * base.a + highlight / (1.0 + 0.15 * highlight), base.a);
+#else
   out_color = vec4(color, 1.0);
+#endif
 }

@@ -103,6 +103,32 @@ void writeFileAtomically(const fs::path& target, std::string_view bytes) {
   forget(slot);
 }
 
+AtomicTemporary::AtomicTemporary(const fs::path& target)
+    : target_(target),
+      temporary_((target.has_parent_path() ? target.parent_path() : fs::path(".")) /
+                 ("." + target.filename().string() + ".tmp-" + std::to_string(getpid()) + "-" +
+                  std::to_string(g_counter.fetch_add(1)))),
+      slot_(remember(temporary_.string())) {}
+
+AtomicTemporary::~AtomicTemporary() {
+  if (!committed_) unlink(temporary_.c_str());
+  forget(slot_);
+}
+
+void AtomicTemporary::commit() {
+  const int fd = open(temporary_.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) fail("cannot open the temporary file for", target_, errno);
+  if (fsync(fd) != 0) {
+    const int error = errno;
+    close(fd);
+    fail("cannot flush", target_, error);
+  }
+  close(fd);
+  if (std::rename(temporary_.c_str(), target_.c_str()) != 0)
+    fail("cannot rename the temporary file onto", target_, errno);
+  committed_ = true;
+}
+
 void removeTemporariesOnInterrupt() {
   for (int signal_number : {SIGINT, SIGTERM, SIGHUP})
     std::signal(signal_number, removeTemporariesAndExit);

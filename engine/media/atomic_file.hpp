@@ -18,6 +18,27 @@ namespace intent::engine {
 // Safe to call from several threads at once for different targets.
 void writeFileAtomically(const std::filesystem::path& target, std::string_view bytes);
 
+// A temporary beside `target` for a writer that streams (a video encoder child process):
+// the temporary is registered for removal on a signal, commit() renames it onto the target,
+// and the destructor removes it unless committed. Owned by one thread; move-only.
+class AtomicTemporary {
+ public:
+  explicit AtomicTemporary(const std::filesystem::path& target);
+  ~AtomicTemporary();
+  AtomicTemporary(const AtomicTemporary&) = delete;
+  AtomicTemporary& operator=(const AtomicTemporary&) = delete;
+
+  // The temporary's path (".NAME.tmp-PID-N" in the target's folder); not created yet.
+  const std::filesystem::path& path() const { return temporary_; }
+  // Flushes the temporary to disk and renames it onto the target. Throws filesystem_error.
+  void commit();
+
+ private:
+  std::filesystem::path target_, temporary_;
+  size_t slot_;
+  bool committed_ = false;
+};
+
 // For the application's main(): installs SIGINT/SIGTERM/SIGHUP handlers that remove the temporaries
 // of writes in progress and then terminate the process with the signal's default action. Call once,
 // from main.

@@ -65,4 +65,12 @@ Image readImage(const std::filesystem::path& path) {
   return image;
 }
 
+bool isCompleteImage(const std::filesystem::path& path, int width, int height) {
+  int w = 0, h = 0, channels = 0;
+  stbi_uc* pixels = stbi_load(path.string().c_str(), &w, &h, &channels, 3);
+  if (pixels == nullptr) return false;
+  stbi_image_free(pixels);
+  return w == width && h == height;
+}
+
 }  // namespace intent::engine

@@ -35,4 +35,8 @@ void writePng(const std::filesystem::path& path, const Image& image,
 // Reads a PNG (or any format stb_image reads) as RGB. Throws std::runtime_error.
 Image readImage(const std::filesystem::path& path);
 
+// True when `path` is a complete, decodable PNG of `width` x `height` (decodes it fully;
+// used by --resume to decide which frames are done).
+bool isCompleteImage(const std::filesystem::path& path, int width, int height);
+
 }  // namespace intent::engine

@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstddef>
 #include <cstring>
+#include <optional>
 #include <string>
 #include <unordered_map>
 
@@ -76,12 +78,57 @@ struct GpuMesh {
   int material = -1;
   int node = 0;
   int skin = -1;
+  bool closed = false;                               // watertight: back faces culled
+  Eigen::Vector3f centre = Eigen::Vector3f::Zero();  // of its bounds, mesh space
 };
+
+// True when every edge of the triangle list is shared by exactly two triangles that run
+// through it in opposite directions: a closed, consistently wound surface whose back faces a
+// camera (or light) outside it never sees. Vertices are welded by position first, since
+// meshes split vertices along normal and UV seams.
+bool isClosedSurface(const Mesh& mesh) {
+  if (mesh.indices.empty()) return false;
+  std::unordered_map<std::uint64_t, std::uint32_t> weld;
+  std::vector<std::uint32_t> id(mesh.positions.size());
+  for (size_t i = 0; i < mesh.positions.size(); ++i) {
+    const Eigen::Vector3f& p = mesh.positions[i];
+    // Quantise to 1e-5 m so seam duplicates share one id.
+    std::uint64_t key = 1469598103934665603ull;
+    for (int k = 0; k < 3; ++k) {
+      const auto q = static_cast<std::int64_t>(std::llround(static_cast<double>(p[k]) * 1e5));
+      key = (key ^ static_cast<std::uint64_t>(q)) * 1099511628211ull;
+    }
+    id[i] = weld.emplace(key, static_cast<std::uint32_t>(weld.size())).first->second;
+  }
+  std::unordered_map<std::uint64_t, int> directed;  // (a -> b) edge counts
+  for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3)
+    for (int e = 0; e < 3; ++e) {
+      const std::uint64_t a = id[mesh.indices[t + static_cast<size_t>(e)]];
+      const std::uint64_t b = id[mesh.indices[t + static_cast<size_t>((e + 1) % 3)]];
+      if (a == b) return false;  // degenerate
+      if (++directed[(a << 32) | b] > 1) return false;
+    }
+  for (const auto& [edge, count] : directed)
+    if (!directed.count(((edge & 0xffffffffu) << 32) | (edge >> 32))) return false;
+  return true;
+}
 
 struct GpuModel {
   Model cpu;
   std::vector<GpuMesh> meshes;
   std::vector<GlTexture> textures;
+};
+
+// Which fragment shader variant a material needs.
+enum class Surface { kOpaque, kAlphaTest, kBlend };
+
+// The still instances' shadow depth is valid for exactly these inputs.
+struct StillKey {
+  Eigen::Matrix4f light_clip_from_world = Eigen::Matrix4f::Zero();
+  std::vector<float> numbers;  // model handle, placement and node transforms of each
+  bool operator==(const StillKey& o) const {
+    return light_clip_from_world == o.light_clip_from_world && numbers == o.numbers;
+  }
 };
 
 constexpr GLuint kBaseTextureUnit = 0;
@@ -97,20 +144,33 @@ struct Renderer::Impl {
   RenderTimings timings;
   int samples = 1;
 
-  ShaderProgram static_program, skinned_program, static_depth, skinned_depth, ground_program;
-  GlFramebuffer msaa_fbo, resolve_fbo, shadow_fbo;
+  // [skinned][surface] main-pass programs, [skinned] depth programs.
+  ShaderProgram programs[2][3], depth_programs[2], ground_program;
+  GlFramebuffer msaa_fbo, resolve_fbo, shadow_fbo, still_shadow_fbo;
   GlRenderbuffer msaa_color, msaa_depth, resolve_color;
-  GlTexture shadow_map, white_texture;
+  GlTexture shadow_map, still_shadow_map, white_texture;
   GlVertexArray empty_vao;
   GlBuffer joint_buffer;
+  GLint ssbo_alignment = 256;
   std::vector<std::unique_ptr<GpuModel>> models;
+  std::optional<StillKey> still_key;  // what still_shadow_map holds, if anything
+  GLenum front_face = GL_CCW;         // this pass's winding of front faces (unmirrored)
+
+  // Per frame: each instance's node transforms and the offset of its joint matrices.
+  std::vector<std::vector<Eigen::Affine3f>> frame_nodes;
+  std::vector<std::vector<GLintptr>> frame_joint_offsets;  // [instance][mesh]; -1 = static
 
   explicit Impl(const RenderSettings& s);
   void createTargets();
   GpuMesh uploadMesh(const Mesh& mesh);
   GlTexture uploadTexture(const TextureImage& image);
-  void drawMeshes(const Scene& scene, bool depth_only, const Eigen::Matrix4f& clip_from_world,
-                  const Eigen::Matrix4f& light_clip_from_world);
+  Surface surfaceOf(const GpuModel& model, const GpuMesh& mesh,
+                    const SceneInstance& instance) const;
+  void prepareFrame(const Scene& scene);
+  void drawMesh(const SceneInstance& instance, size_t instance_index, size_t mesh_index,
+                ShaderProgram& program, bool depth_only);
+  void drawShadowCasters(const Scene& scene, bool still, const Eigen::Matrix4f& light_clip);
+  void drawShadowMap(const Scene& scene, const Eigen::Matrix4f& light_clip);
 };
 
 Renderer::Impl::Impl(const RenderSettings& s) : settings(s) {
@@ -118,16 +178,23 @@ Renderer::Impl::Impl(const RenderSettings& s) : settings(s) {
       settings.height > 16384)
     throw GpuError("image size " + std::to_string(settings.width) + "x" +
                    std::to_string(settings.height) + " is outside 1..16384");
-  static_program = ShaderProgram(loadProgram("mesh.vert", "mesh.frag"));
-  skinned_program = ShaderProgram(loadProgram("mesh.vert", "mesh.frag", "#define SKINNED 1\n"));
-  static_depth = ShaderProgram(loadProgram("mesh.vert", "depth.frag", "#define DEPTH_ONLY 1\n"));
-  skinned_depth = ShaderProgram(
-      loadProgram("mesh.vert", "depth.frag", "#define DEPTH_ONLY 1\n#define SKINNED 1\n"));
-  ground_program = ShaderProgram(loadProgram("ground.vert", "ground.frag"));
-  for (ShaderProgram* p : {&static_program, &skinned_program, &ground_program}) {
-    p->set("u_base_texture", static_cast<int>(kBaseTextureUnit));
-    p->set("u_shadow_map", static_cast<int>(kShadowUnit));
+  const char* const surface_defines[3] = {"", "#define ALPHA_TEST 1\n", "#define BLEND 1\n"};
+  for (int skinned = 0; skinned < 2; ++skinned) {
+    const std::string skin_define = skinned ? "#define SKINNED 1\n" : "";
+    for (int surface = 0; surface < 3; ++surface) {
+      ShaderProgram& p = programs[skinned][surface];
+      p = ShaderProgram(
+          loadProgram("mesh.vert", "mesh.frag", skin_define + surface_defines[surface]));
+      p.set("u_base_texture", static_cast<int>(kBaseTextureUnit));
+      p.set("u_shadow_map", static_cast<int>(kShadowUnit));
+    }
+    depth_programs[skinned] = ShaderProgram(
+        loadProgram("mesh.vert", "depth.frag", "#define DEPTH_ONLY 1\n" + skin_define));
   }
+  ground_program = ShaderProgram(loadProgram("ground.vert", "ground.frag"));
+  ground_program.set("u_shadow_map", static_cast<int>(kShadowUnit));
+  glGetIntegerv(GL_SHADER_STORAGE_BUFFER_OFFSET_ALIGNMENT, &ssbo_alignment);
+  ssbo_alignment = std::max(ssbo_alignment, 16);
   createTargets();
 
   // A single white texel stands in for "no texture", so one shader serves both cases.
@@ -162,21 +229,26 @@ void Renderer::Impl::createTargets() {
   glNamedFramebufferRenderbuffer(resolve_fbo.get(), GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
                                  resolve_color.get());
 
-  const int s = settings.shadow_map_size;
-  shadow_map = GlTexture(GL_TEXTURE_2D);
-  glTextureStorage2D(shadow_map.get(), 1, GL_DEPTH_COMPONENT32F, s, s);
-  glTextureParameteri(shadow_map.get(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTextureParameteri(shadow_map.get(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTextureParameteri(shadow_map.get(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTextureParameteri(shadow_map.get(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  glTextureParameteri(shadow_map.get(), GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
-  glTextureParameteri(shadow_map.get(), GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
-  shadow_fbo = GlFramebuffer::create();
-  glNamedFramebufferTexture(shadow_fbo.get(), GL_DEPTH_ATTACHMENT, shadow_map.get(), 0);
-  glNamedFramebufferDrawBuffer(shadow_fbo.get(), GL_NONE);
-  glNamedFramebufferReadBuffer(shadow_fbo.get(), GL_NONE);
+  // Without shadows a 1x1 map stays bound (the shaders skip the lookups).
+  const int s = std::max(1, settings.shadow_map_size);
+  auto depth_target = [s](GlTexture& texture, GlFramebuffer& fbo) {
+    texture = GlTexture(GL_TEXTURE_2D);
+    glTextureStorage2D(texture.get(), 1, GL_DEPTH_COMPONENT32F, s, s);
+    glTextureParameteri(texture.get(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTextureParameteri(texture.get(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureParameteri(texture.get(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTextureParameteri(texture.get(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glTextureParameteri(texture.get(), GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+    glTextureParameteri(texture.get(), GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+    fbo = GlFramebuffer::create();
+    glNamedFramebufferTexture(fbo.get(), GL_DEPTH_ATTACHMENT, texture.get(), 0);
+    glNamedFramebufferDrawBuffer(fbo.get(), GL_NONE);
+    glNamedFramebufferReadBuffer(fbo.get(), GL_NONE);
+  };
+  depth_target(shadow_map, shadow_fbo);
+  depth_target(still_shadow_map, still_shadow_fbo);
 
-  for (GLuint fbo : {msaa_fbo.get(), resolve_fbo.get(), shadow_fbo.get()}) {
+  for (GLuint fbo : {msaa_fbo.get(), resolve_fbo.get(), shadow_fbo.get(), still_shadow_fbo.get()}) {
     const GLenum status = glCheckNamedFramebufferStatus(fbo, GL_FRAMEBUFFER);
     if (status != GL_FRAMEBUFFER_COMPLETE)
       throw GpuError("render target incomplete (status " + std::to_string(status) + ")");
@@ -213,6 +285,10 @@ GpuMesh Renderer::Impl::uploadMesh(const Mesh& mesh) {
     }
   }
   GpuMesh out;
+  out.closed = isClosedSurface(mesh);
+  Eigen::AlignedBox3f box;
+  for (const auto& p : mesh.positions) box.extend(p);
+  if (!box.isEmpty()) out.centre = box.center();
   out.material = mesh.material;
   out.node = mesh.node;
   out.skin = mesh.skin;
@@ -241,60 +317,142 @@ GpuMesh Renderer::Impl::uploadMesh(const Mesh& mesh) {
   return out;
 }
 
-void Renderer::Impl::drawMeshes(const Scene& scene, bool depth_only,
-                                const Eigen::Matrix4f& clip_from_world,
-                                const Eigen::Matrix4f& light_clip_from_world) {
-  ShaderProgram& static_p = depth_only ? static_depth : static_program;
-  ShaderProgram& skinned_p = depth_only ? skinned_depth : skinned_program;
-  for (ShaderProgram* p : {&static_p, &skinned_p}) {
-    p->set("u_clip_from_world", clip_from_world);
-    p->set("u_light_clip_from_world", light_clip_from_world);
-  }
-  for (const SceneInstance& instance : scene.instances) {
+Surface Renderer::Impl::surfaceOf(const GpuModel& model, const GpuMesh& mesh,
+                                  const SceneInstance& instance) const {
+  Material material;
+  if (mesh.material >= 0 && mesh.material < static_cast<int>(model.cpu.materials.size()))
+    material = model.cpu.materials[static_cast<size_t>(mesh.material)];
+  if (material.base_color.w() * instance.tint.w() < 0.999f) return Surface::kBlend;
+  if (material.texture >= 0 && material.texture < static_cast<int>(model.textures.size()))
+    return Surface::kAlphaTest;
+  return Surface::kOpaque;
+}
+
+void Renderer::Impl::prepareFrame(const Scene& scene) {
+  // Node transforms once per instance, skin matrices once per skinned mesh, all joint
+  // matrices in one buffer upload shared by the shadow and main passes.
+  frame_nodes.assign(scene.instances.size(), {});
+  frame_joint_offsets.assign(scene.instances.size(), {});
+  std::vector<Eigen::Matrix4f> joints;
+  for (size_t i = 0; i < scene.instances.size(); ++i) {
+    const SceneInstance& instance = scene.instances[i];
     const GpuModel& model = *models.at(static_cast<size_t>(instance.model));
-    std::vector<Eigen::Affine3f> rest;
-    const std::vector<Eigen::Affine3f>* nodes = &instance.node_transforms;
-    if (nodes->empty()) {
-      rest = Pose(model.cpu).worldTransforms();
-      nodes = &rest;
-    }
+    frame_nodes[i] = instance.node_transforms.empty() ? Pose(model.cpu).worldTransforms()
+                                                      : instance.node_transforms;
     for (const GpuMesh& mesh : model.meshes) {
-      ShaderProgram& program = mesh.skin >= 0 ? skinned_p : static_p;
-      glUseProgram(program.id());
-      if (mesh.skin >= 0) {
-        const auto joints = skinMatrices(model.cpu.skins[static_cast<size_t>(mesh.skin)], *nodes);
-        glNamedBufferData(joint_buffer.get(),
-                          static_cast<GLsizeiptr>(joints.size() * sizeof(Eigen::Matrix4f)),
-                          joints.data(), GL_STREAM_DRAW);
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kJointBinding, joint_buffer.get());
+      if (mesh.skin < 0) {
+        frame_joint_offsets[i].push_back(-1);
+        continue;
       }
-      // Skinned vertices arrive in model space; static ones in their node's space.
-      const Eigen::Matrix4f world_from_mesh =
-          mesh.skin >= 0 ? instance.world_from_model.matrix()
-                         : Eigen::Matrix4f(instance.world_from_model.matrix() *
-                                           (*nodes)[static_cast<size_t>(mesh.node)].matrix());
-      program.set("u_world_from_mesh", world_from_mesh);
-      if (!depth_only)
-        program.set("u_normal_from_mesh",
-                    Eigen::Matrix3f(world_from_mesh.topLeftCorner<3, 3>().inverse().transpose()));
-      if (!depth_only) {
-        Material material;
-        if (mesh.material >= 0 && mesh.material < static_cast<int>(model.cpu.materials.size()))
-          material = model.cpu.materials[static_cast<size_t>(mesh.material)];
-        program.set("u_base_color",
-                    Eigen::Vector4f(material.base_color.cwiseProduct(instance.tint)));
-        program.set("u_roughness", material.roughness);
-        const bool textured =
-            material.texture >= 0 && material.texture < static_cast<int>(model.textures.size());
-        program.set("u_textured", textured ? 1 : 0);
-        glBindTextureUnit(kBaseTextureUnit,
-                          textured ? model.textures[static_cast<size_t>(material.texture)].get()
-                                   : white_texture.get());
-      }
-      glBindVertexArray(mesh.vao.get());
-      glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
+      // Start every block on the buffer's offset alignment.
+      const size_t alignment_matrices =
+          std::max<size_t>(1, static_cast<size_t>(ssbo_alignment) / sizeof(Eigen::Matrix4f));
+      while (joints.size() % alignment_matrices) joints.push_back(Eigen::Matrix4f::Zero());
+      frame_joint_offsets[i].push_back(
+          static_cast<GLintptr>(joints.size() * sizeof(Eigen::Matrix4f)));
+      const auto m = skinMatrices(model.cpu.skins[static_cast<size_t>(mesh.skin)], frame_nodes[i]);
+      joints.insert(joints.end(), m.begin(), m.end());
     }
   }
+  if (!joints.empty())
+    glNamedBufferData(joint_buffer.get(),
+                      static_cast<GLsizeiptr>(joints.size() * sizeof(Eigen::Matrix4f)),
+                      joints.data(), GL_STREAM_DRAW);
+}
+
+void Renderer::Impl::drawMesh(const SceneInstance& instance, size_t instance_index,
+                              size_t mesh_index, ShaderProgram& program, bool depth_only) {
+  const GpuModel& model = *models.at(static_cast<size_t>(instance.model));
+  const GpuMesh& mesh = model.meshes[mesh_index];
+  const std::vector<Eigen::Affine3f>& nodes = frame_nodes[instance_index];
+  glUseProgram(program.id());
+  if (mesh.skin >= 0) {
+    const auto& skin = model.cpu.skins[static_cast<size_t>(mesh.skin)];
+    glBindBufferRange(GL_SHADER_STORAGE_BUFFER, kJointBinding, joint_buffer.get(),
+                      frame_joint_offsets[instance_index][mesh_index],
+                      static_cast<GLsizeiptr>(skin.joints.size() * sizeof(Eigen::Matrix4f)));
+  }
+  // Skinned vertices arrive in model space; static ones in their node's space.
+  const Eigen::Matrix4f world_from_mesh =
+      mesh.skin >= 0 ? instance.world_from_model.matrix()
+                     : Eigen::Matrix4f(instance.world_from_model.matrix() *
+                                       nodes[static_cast<size_t>(mesh.node)].matrix());
+  program.set("u_world_from_mesh", world_from_mesh);
+  if (!depth_only) {
+    program.set("u_normal_from_mesh",
+                Eigen::Matrix3f(world_from_mesh.topLeftCorner<3, 3>().inverse().transpose()));
+    Material material;
+    if (mesh.material >= 0 && mesh.material < static_cast<int>(model.cpu.materials.size()))
+      material = model.cpu.materials[static_cast<size_t>(mesh.material)];
+    program.set("u_base_color", Eigen::Vector4f(material.base_color.cwiseProduct(instance.tint)));
+    program.set("u_roughness", material.roughness);
+    const bool textured =
+        material.texture >= 0 && material.texture < static_cast<int>(model.textures.size());
+    program.set("u_textured", textured ? 1 : 0);
+    glBindTextureUnit(kBaseTextureUnit,
+                      textured ? model.textures[static_cast<size_t>(material.texture)].get()
+                               : white_texture.get());
+  }
+  // Closed meshes cull their back faces; a mirrored placement flips their winding.
+  if (mesh.closed) {
+    glEnable(GL_CULL_FACE);
+    const bool mirrored = world_from_mesh.topLeftCorner<3, 3>().determinant() < 0;
+    glFrontFace(mirrored == (front_face == GL_CCW) ? GL_CW : GL_CCW);
+  } else {
+    glDisable(GL_CULL_FACE);
+  }
+  glBindVertexArray(mesh.vao.get());
+  glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
+}
+
+void Renderer::Impl::drawShadowCasters(const Scene& scene, bool still,
+                                       const Eigen::Matrix4f& light_clip) {
+  for (ShaderProgram& p : depth_programs) p.set("u_clip_from_world", light_clip);
+  for (size_t i = 0; i < scene.instances.size(); ++i) {
+    const SceneInstance& instance = scene.instances[i];
+    if (instance.still != still) continue;
+    const GpuModel& model = *models.at(static_cast<size_t>(instance.model));
+    for (size_t m = 0; m < model.meshes.size(); ++m) {
+      // Transparent surfaces (glass) let the light through: they cast no shadow.
+      if (surfaceOf(model, model.meshes[m], instance) == Surface::kBlend) continue;
+      drawMesh(instance, i, m, depth_programs[model.meshes[m].skin >= 0 ? 1 : 0], true);
+    }
+  }
+}
+
+void Renderer::Impl::drawShadowMap(const Scene& scene, const Eigen::Matrix4f& light_clip) {
+  const int size = settings.shadow_map_size;
+  glViewport(0, 0, size, size);
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  glPolygonOffset(1.5f, 3.0f);
+  front_face = GL_CCW;
+  glCullFace(GL_BACK);
+  // The still casters' depth, rendered once for this light and these poses.
+  StillKey key;
+  key.light_clip_from_world = light_clip;
+  for (const SceneInstance& instance : scene.instances) {
+    if (!instance.still) continue;
+    key.numbers.push_back(static_cast<float>(instance.model));
+    const float* w = instance.world_from_model.data();
+    key.numbers.insert(key.numbers.end(), w, w + 16);
+    for (const Eigen::Affine3f& n : instance.node_transforms)
+      key.numbers.insert(key.numbers.end(), n.data(), n.data() + 16);
+  }
+  const bool any_still = !key.numbers.empty();
+  if (any_still && !(still_key && *still_key == key)) {
+    glBindFramebuffer(GL_FRAMEBUFFER, still_shadow_fbo.get());
+    glClear(GL_DEPTH_BUFFER_BIT);
+    drawShadowCasters(scene, true, light_clip);
+    still_key = key;
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo.get());
+  if (any_still)
+    glCopyImageSubData(still_shadow_map.get(), GL_TEXTURE_2D, 0, 0, 0, 0, shadow_map.get(),
+                       GL_TEXTURE_2D, 0, 0, 0, 0, size, size, 1);
+  else
+    glClear(GL_DEPTH_BUFFER_BIT);
+  drawShadowCasters(scene, false, light_clip);
+  glDisable(GL_POLYGON_OFFSET_FILL);
 }
 
 Renderer::Renderer(const RenderSettings& settings) : impl_(std::make_unique<Impl>(settings)) {}
@@ -315,16 +473,21 @@ const Model& Renderer::model(ModelHandle handle) const {
   return impl_->models.at(static_cast<size_t>(handle))->cpu;
 }
 
+Eigen::AlignedBox3f Renderer::bounds(const SceneInstance& instance) const {
+  Eigen::AlignedBox3f box;
+  const Model& m = model(instance.model);
+  const auto local = modelBounds(
+      m, instance.node_transforms.empty() ? Pose(m).worldTransforms() : instance.node_transforms);
+  if (local.isEmpty()) return box;
+  for (int corner = 0; corner < 8; ++corner)
+    box.extend(instance.world_from_model *
+               local.corner(static_cast<Eigen::AlignedBox3f::CornerType>(corner)));
+  return box;
+}
+
 Eigen::AlignedBox3f Renderer::bounds(const Scene& scene) const {
   Eigen::AlignedBox3f box;
-  for (const SceneInstance& instance : scene.instances) {
-    const Model& m = model(instance.model);
-    const auto local = modelBounds(
-        m, instance.node_transforms.empty() ? Pose(m).worldTransforms() : instance.node_transforms);
-    for (int corner = 0; corner < 8; ++corner)
-      box.extend(instance.world_from_model *
-                 local.corner(static_cast<Eigen::AlignedBox3f::CornerType>(corner)));
-  }
+  for (const SceneInstance& instance : scene.instances) box.extend(bounds(instance));
   return box;
 }
 
@@ -333,9 +496,11 @@ Image Renderer::render(const Scene& scene, const Camera& camera) {
   const RenderSettings& s = r.settings;
   const auto start = Clock::now();
   const Eigen::Vector3f light_to = s.key_light_from.normalized();
+  const bool shadowed = s.shadow_map_size > 0;
 
-  // Fit the light's orthographic frustum around the scene and the shadows it casts on the ground.
-  Eigen::AlignedBox3f box = bounds(scene);
+  // Fit the light's orthographic frustum around the shot (or this scene) and the shadows it
+  // casts on the ground.
+  Eigen::AlignedBox3f box = scene.light_bounds.isEmpty() ? bounds(scene) : scene.light_bounds;
   if (box.isEmpty())
     box = Eigen::AlignedBox3f(Eigen::Vector3f(-1, -1, 0), Eigen::Vector3f(1, 1, 1));
   Eigen::AlignedBox3f shadow_box = box;
@@ -357,42 +522,73 @@ Image Renderer::render(const Scene& scene, const Camera& camera) {
 
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
-  glDisable(GL_CULL_FACE);
+  glDepthMask(GL_TRUE);
+  glDisable(GL_BLEND);
+  r.prepareFrame(scene);
+  if (!scene.instances.empty() && r.frame_nodes.size() == scene.instances.size())
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kJointBinding, r.joint_buffer.get());
 
   // Pass 1: shadow map.
-  glBindFramebuffer(GL_FRAMEBUFFER, r.shadow_fbo.get());
-  glViewport(0, 0, s.shadow_map_size, s.shadow_map_size);
-  glClear(GL_DEPTH_BUFFER_BIT);
-  glEnable(GL_POLYGON_OFFSET_FILL);
-  glPolygonOffset(1.5f, 3.0f);
-  r.drawMeshes(scene, true, light_clip_from_world, light_clip_from_world);
-  glDisable(GL_POLYGON_OFFSET_FILL);
+  if (shadowed) r.drawShadowMap(scene, light_clip_from_world);
 
-  // Pass 2: lit scene into the multisampled sRGB target.
+  // Pass 2: lit scene into the multisampled sRGB target, drawn upside down (a Y flip in clip
+  // space, so the winding of front faces flips too): GL then reads rows back top-first.
   const float aspect = static_cast<float>(s.width) / static_cast<float>(s.height);
-  const Eigen::Matrix4f clip_from_world = camera.projection(aspect) * camera.view();
+  Eigen::Matrix4f flip = Eigen::Matrix4f::Identity();
+  flip(1, 1) = -1.0f;
+  const Eigen::Matrix4f clip_from_world = flip * camera.projection(aspect) * camera.view();
   glBindFramebuffer(GL_FRAMEBUFFER, r.msaa_fbo.get());
   glViewport(0, 0, s.width, s.height);
   glEnable(GL_FRAMEBUFFER_SRGB);
+  r.front_face = GL_CW;
+  glCullFace(GL_BACK);
   glClearColor(s.background.x(), s.background.y(), s.background.z(), 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glBindTextureUnit(kShadowUnit, r.shadow_map.get());
   const Eigen::Vector2f texel =
-      Eigen::Vector2f::Constant(1.0f / static_cast<float>(s.shadow_map_size));
-  for (ShaderProgram* p : {&r.static_program, &r.skinned_program, &r.ground_program}) {
+      Eigen::Vector2f::Constant(1.0f / static_cast<float>(std::max(1, s.shadow_map_size)));
+  std::vector<ShaderProgram*> lit = {&r.ground_program};
+  for (auto& row : r.programs)
+    for (ShaderProgram& p : row) lit.push_back(&p);
+  for (ShaderProgram* p : lit) {
+    p->set("u_clip_from_world", clip_from_world);
+    p->set("u_light_clip_from_world", light_clip_from_world);
     p->set("u_light_to", light_to);
     p->set("u_light_intensity", s.key_light_intensity);
     p->set("u_camera_position", camera.position);
     p->set("u_shadow_texel", texel);
+    p->set("u_shadowed", shadowed ? 1 : 0);
   }
-  r.drawMeshes(scene, false, clip_from_world, light_clip_from_world);
-  // The ground last: the depth test rejects what the meshes cover before it is shaded.
+  // Opaque and cut-out surfaces first; transparent ones are collected for later.
+  struct Transparent {
+    float distance;
+    size_t instance, mesh;
+  };
+  std::vector<Transparent> transparent;
+  for (size_t i = 0; i < scene.instances.size(); ++i) {
+    const SceneInstance& instance = scene.instances[i];
+    const GpuModel& model = *r.models.at(static_cast<size_t>(instance.model));
+    for (size_t m = 0; m < model.meshes.size(); ++m) {
+      const GpuMesh& mesh = model.meshes[m];
+      const Surface surface = r.surfaceOf(model, mesh, instance);
+      const int skinned = mesh.skin >= 0 ? 1 : 0;
+      if (surface == Surface::kBlend) {
+        const Eigen::Affine3f world_from_mesh =
+            mesh.skin >= 0
+                ? instance.world_from_model
+                : instance.world_from_model * r.frame_nodes[i][static_cast<size_t>(mesh.node)];
+        transparent.push_back({(world_from_mesh * mesh.centre - camera.position).norm(), i, m});
+        continue;
+      }
+      r.drawMesh(instance, i, m, r.programs[skinned][static_cast<int>(surface)], false);
+    }
+  }
+  glDisable(GL_CULL_FACE);
+  // The ground after the meshes: the depth test rejects what they cover before it is shaded.
   if (s.ground) {
     ShaderProgram& g = r.ground_program;
     const float fade = std::max(8.0f * std::max(0.5f * box.diagonal().norm(), 0.5f),
                                 (camera.position - camera.look_at).norm() * 2.5f);
-    g.set("u_clip_from_world", clip_from_world);
-    g.set("u_light_clip_from_world", light_clip_from_world);
     g.set("u_height", s.ground_height_m);
     g.set("u_centre", Eigen::Vector2f(camera.look_at.head<2>()));
     g.set("u_half_size", fade);
@@ -402,6 +598,26 @@ Image Renderer::render(const Scene& scene, const Camera& camera) {
     glBindVertexArray(r.empty_vao.get());
     glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
   }
+  // Transparent surfaces last, farthest first, blended (premultiplied) without writing depth.
+  if (!transparent.empty()) {
+    std::stable_sort(
+        transparent.begin(), transparent.end(),
+        [](const Transparent& a, const Transparent& b) { return a.distance > b.distance; });
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    glDepthMask(GL_FALSE);
+    for (const Transparent& t : transparent) {
+      const SceneInstance& instance = scene.instances[t.instance];
+      const GpuModel& model = *r.models.at(static_cast<size_t>(instance.model));
+      const int skinned = model.meshes[t.mesh].skin >= 0 ? 1 : 0;
+      r.drawMesh(instance, t.instance, t.mesh,
+                 r.programs[skinned][static_cast<int>(Surface::kBlend)], false);
+    }
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+  }
+  glDisable(GL_CULL_FACE);
+  glFrontFace(GL_CCW);
   glFinish();
   r.timings.draw_s = secondsSince(start);
 
@@ -412,15 +628,9 @@ Image Renderer::render(const Scene& scene, const Camera& camera) {
   glDisable(GL_FRAMEBUFFER_SRGB);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, r.resolve_fbo.get());
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  Image flipped(s.width, s.height);
-  glReadPixels(0, 0, s.width, s.height, GL_RGB, GL_UNSIGNED_BYTE, flipped.rgb.data());
-  checkGl("Renderer::render");
-  // GL rows are bottom-first; images are top-first.
   Image image(s.width, s.height);
-  const size_t row = static_cast<size_t>(s.width) * 3;
-  for (int y = 0; y < s.height; ++y)
-    std::memcpy(&image.rgb[static_cast<size_t>(y) * row],
-                &flipped.rgb[static_cast<size_t>(s.height - 1 - y) * row], row);
+  glReadPixels(0, 0, s.width, s.height, GL_RGB, GL_UNSIGNED_BYTE, image.rgb.data());
+  checkGl("Renderer::render");
   r.timings.readback_s = secondsSince(read_start);
   return image;
 }

@@ -2,9 +2,17 @@
 //   case "frame":   end-to-end frames/s writing PNGs (draw + read-back on this thread, encode
 //                   on the FrameWriter's worker), with the per-stage medians;
 //   case "encode":  one 1280x720 frame encoded by libspng (fast and small) and by
-//                   stb_image_write (the peer), same pixels, same run.
+//                   stb_image_write (the peer), same pixels, same run;
+//   case "shot":    a whole shot end to end, as `intent render` does it: the glasses task
+//                   compiled and loaded, animated (the synthetic rehearsal motion until the
+//                   planner's motion is bound: "animation":"synthetic"), every frame rendered
+//                   and written - PNGs at preview and final quality, and an H.264 video -
+//                   with Blender (Debian, Workbench with shadows, under xvfb-run) rendering
+//                   the same models and camera at the same size as the peer.
 // Usage: bench_render [--frames N] [--size WxH] [--msaa N] [--shadow-map N] [--no-ground]
-// (the last three exist to split the cost by pass)
+//                     [--shot-seconds S] [--only-shot] [--no-blender] [--blender-frames N]
+// (--msaa, --shadow-map, --no-ground split the frame case's cost by pass; --shot-seconds 0
+// skips the shot cases; the shot is 10 s at 24 frames/s by default)
 
 #include <stb/stb_image_write.h>
 
@@ -20,6 +28,9 @@
 #include <string>
 #include <vector>
 
+#include "app/render_shot.hpp"
+#include "app/synthetic_animation.hpp"
+#include "app/task_script.hpp"
 #include "engine/assets/primitives.hpp"
 #include "engine/media/frame_writer.hpp"
 #include "engine/render/renderer.hpp"
@@ -91,11 +102,118 @@ ReferenceScene buildScene(Renderer& renderer) {
   return r;
 }
 
+// Runs a command and returns its stdout.
+std::string capture(const std::string& command) {
+  std::string out;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return out;
+  char buffer[4096];
+  while (fgets(buffer, sizeof buffer, pipe)) out += buffer;
+  pclose(pipe);
+  return out;
+}
+
+// The shot cases: the glasses task, S seconds at 24 frames/s, end to end.
+void benchShot(double seconds_of_shot, int width, int height, bool blender, int blender_frames) {
+  namespace fs = std::filesystem;
+  using namespace intent::app;
+  const fs::path task = fs::path(INTENT_SOURCE_DIR) / "assets" / "tasks" / "glasses_on_head.yaml";
+  const fs::path out = fs::temp_directory_path() / "intent_bench_shot";
+  struct Case {
+    const char* name;
+    RenderQuality quality;
+    bool video;
+  };
+  for (const Case& c : {Case{"preview", RenderQuality::kPreview, false},
+                        Case{"final", RenderQuality::kFinal, false},
+                        Case{"preview", RenderQuality::kPreview, true}}) {
+    fs::remove_all(out);
+    fs::create_directories(out);
+    const auto start = Clock::now();
+    const double cpu_start = cpuSeconds();
+    // "Plan" + time + bind: the synthetic motion stands in until the planner lands.
+    Shot shot = compileTaskScript(task);
+    shot.fps = 24;
+    const ShotScene scene = loadShotScene(shot);
+    const intent::engine::Animation animation =
+        syntheticAnimation(shot, scene, seconds_of_shot, shot.fps);
+    const double prepare_s = seconds(start);
+    RenderRequest request;
+    request.width = width;
+    request.height = height;
+    request.quality = c.quality;
+    if (c.video)
+      request.video = out / "shot.mp4";
+    else
+      request.output_dir = out / "frames";
+    const RenderReport report = renderShot(shot, scene, animation, request);
+    const double total = seconds(start);
+    const double cpu = cpuSeconds() - cpu_start;
+    std::uintmax_t bytes = 0;
+    for (const auto& e : fs::recursive_directory_iterator(out))
+      if (e.is_regular_file()) bytes += e.file_size();
+    std::printf(
+        "{\"bench\":\"render\",\"case\":\"shot\",\"task\":\"glasses_on_head\","
+        "\"animation\":\"synthetic\",\"quality\":\"%s\",\"output\":\"%s\",\"width\":%d,"
+        "\"height\":%d,\"shot_s\":%.1f,\"frames\":%d,\"seconds\":%.2f,\"prepare_s\":%.2f,"
+        "\"fps\":%.2f,\"cpu_ms_per_frame\":%.1f,\"bytes\":%ju}\n",
+        c.name, c.video ? "mp4" : "png", width, height, seconds_of_shot, report.rendered, total,
+        prepare_s, report.rendered / total, 1e3 * cpu / report.rendered, bytes);
+    std::fflush(stdout);
+  }
+  fs::remove_all(out);
+  if (!blender) return;
+  // The peer: Blender renders the same models, placed and framed the same way.
+  Shot shot = compileTaskScript(task);
+  const ShotScene scene = loadShotScene(shot);
+  fs::create_directories(out);
+  std::string command =
+      "xvfb-run -a -s '-screen 0 1280x1024x24' blender -b --factory-startup "
+      "--python-exit-code 1 --python '" +
+      (fs::path(INTENT_SOURCE_DIR) / "tests" / "bench" / "blender_workbench.py").string() +
+      "' -- '" + out.string() + "' " + std::to_string(blender_frames) + " " +
+      std::to_string(width) + " " + std::to_string(height);
+  char number[64];
+  for (double v : {shot.camera->position.x(), shot.camera->position.y(), shot.camera->position.z(),
+                   shot.camera->look_at.x(), shot.camera->look_at.y(), shot.camera->look_at.z(),
+                   shot.camera->vertical_fov_rad * 180 / M_PI}) {
+    std::snprintf(number, sizeof number, " %.6f", v);
+    command += number;
+  }
+  for (const auto& instance : scene.instances) {
+    const auto& model = scene.models[static_cast<size_t>(instance.model)];
+    if (model.source.extension() != ".glb") continue;
+    command += " '" + model.source.string() + "'";
+    for (int r = 0; r < 4; ++r)
+      for (int col = 0; col < 4; ++col) {
+        std::snprintf(number, sizeof number, " %.6f", instance.world_from_model.matrix()(r, col));
+        command += number;
+      }
+  }
+  const std::string output = capture(command + " 2>/dev/null");
+  const size_t at = output.rfind("{\"blender_frames\"");
+  if (at == std::string::npos) {
+    std::printf(
+        "{\"bench\":\"render\",\"case\":\"shot_blender\",\"error\":\"blender did not "
+        "report (is blender and xvfb installed?)\"}\n");
+  } else {
+    std::string line = output.substr(at, output.find('\n', at) - at);
+    std::printf(
+        "{\"bench\":\"render\",\"case\":\"shot_blender\",\"scene\":\"the shot's "
+        "glb models placed as the shot places them (no animation: engine/export is not "
+        "there yet)\",\"width\":%d,\"height\":%d,%s\n",
+        width, height, line.substr(1).c_str());
+  }
+  fs::remove_all(out);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   int frames = 48, width = 1280, height = 720, msaa = 4, shadow_map = 2048;
-  bool ground = true;
+  bool ground = true, only_shot = false, blender = true;
+  double shot_seconds = 10;
+  int blender_frames = 6;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--frames" && i + 1 < argc)
@@ -108,13 +226,24 @@ int main(int argc, char** argv) {
       shadow_map = std::atoi(argv[++i]);
     else if (arg == "--no-ground")
       ground = false;
+    else if (arg == "--shot-seconds" && i + 1 < argc)
+      shot_seconds = std::atof(argv[++i]);
+    else if (arg == "--only-shot")
+      only_shot = true;
+    else if (arg == "--no-blender")
+      blender = false;
+    else if (arg == "--blender-frames" && i + 1 < argc)
+      blender_frames = std::atoi(argv[++i]);
     else {
       std::fprintf(stderr,
                    "usage: bench_render [--frames N] [--size WxH] [--msaa N] [--shadow-map N] "
-                   "[--no-ground]\n");
+                   "[--no-ground] [--shot-seconds S] [--only-shot] [--no-blender] "
+                   "[--blender-frames N]\n");
       return 2;
     }
   }
+  if (shot_seconds > 0) benchShot(shot_seconds, width, height, blender, blender_frames);
+  if (only_shot) return 0;
   RenderSettings settings;
   settings.width = width;
   settings.height = height;

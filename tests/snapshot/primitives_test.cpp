@@ -72,16 +72,23 @@ TEST(Snapshot, HarnessDetectsAChangedImage) {
 TEST(Harness, ToleranceRuleOnSyntheticImages) {
   engine::Image base(100, 100);
   for (auto& v : base.rgb) v = 128;
-  engine::Image off_by_three = base, two_percent = base, half_percent = base;
+  engine::Image off_by_three = base, eight = base, nine = base;
   for (auto& v : off_by_three.rgb) v = 131;
-  for (int i = 0; i < 200; ++i) two_percent.rgb[3 * static_cast<size_t>(i) * 7] = 200;
-  for (int i = 0; i < 50; ++i) half_percent.rgb[3 * static_cast<size_t>(i) * 7] = 200;
-  EXPECT_TRUE(passes(compareImages(base, base, 3), Tolerance{}));
-  EXPECT_TRUE(passes(compareImages(off_by_three, base, 3), Tolerance{}));  // threshold is inclusive
-  EXPECT_FALSE(passes(compareImages(two_percent, base, 3), Tolerance{}));
-  EXPECT_TRUE(passes(compareImages(half_percent, base, 3), Tolerance{}));
-  EXPECT_FALSE(
-      passes(compareImages(engine::Image(100, 50), base, 3), Tolerance{}));  // size mismatch
+  for (int i = 0; i < 8; ++i) eight.pixel(10 + i, 10)[1] = 200;
+  for (int i = 0; i < 9; ++i) nine.pixel(10 + i, 10)[1] = 200;
+  const Tolerance t;  // 8 pixels beyond 3 levels
+  EXPECT_TRUE(passes(compareImages(base, base, 3), t));
+  EXPECT_TRUE(passes(compareImages(off_by_three, base, 3), t));  // threshold is inclusive
+  EXPECT_TRUE(passes(compareImages(eight, base, 3), t));
+  EXPECT_FALSE(passes(compareImages(nine, base, 3), t));                    // the cap is absolute
+  EXPECT_FALSE(passes(compareImages(engine::Image(100, 50), base, 3), t));  // size mismatch
+  // A region of interest has its own cap: 8 differing pixels inside a zero-cap region fail,
+  // the same pixels outside it pass.
+  Tolerance strict;
+  strict.regions.push_back({"box", 5, 5, 20, 10, 0});
+  EXPECT_FALSE(passes(compareImages(eight, base, 3, strict.regions), strict));
+  strict.regions[0].y = 50;
+  EXPECT_TRUE(passes(compareImages(eight, base, 3, strict.regions), strict));
 }
 
 }  // namespace

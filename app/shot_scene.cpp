@@ -1,0 +1,157 @@
+#include "app/shot_scene.hpp"
+
+#include <algorithm>
+#include <map>
+
+#include "app/urdf.hpp"
+#include "engine/assets/primitives.hpp"
+
+namespace intent::app {
+namespace {
+
+// Appends a model and its instance; returns the instance's index.
+int add(ShotScene& scene, const std::string& name, engine::Model model,
+        const Eigen::Affine3f& world_from_model) {
+  engine::ShotInstance instance;
+  instance.name = name;
+  instance.model = static_cast<int>(scene.models.size());
+  instance.world_from_model = world_from_model;
+  scene.models.push_back(std::move(model));
+  scene.instances.push_back(std::move(instance));
+  return static_cast<int>(scene.instances.size() - 1);
+}
+
+engine::Model loadOrReport(const std::filesystem::path& file, const SourceLocation& where) {
+  try {
+    return engine::loadModel(file);
+  } catch (const engine::AssetError& e) {
+    throw InputError(where, e.what());
+  }
+}
+
+Eigen::Affine3f toFloat(const Eigen::Isometry3d& pose) {
+  return Eigen::Affine3f(pose.matrix().cast<float>());
+}
+
+// A URDF visual shape as a model in its link's frame (meshes from file, primitives built).
+engine::Model visualModel(const UrdfGeometry& geometry, const ActorSpec& actor) {
+  const Eigen::Vector3f size = geometry.size.cast<float>();
+  switch (geometry.kind) {
+    case UrdfGeometry::Kind::kMesh: {
+      engine::Model model = loadOrReport(geometry.mesh_path, actor.where);
+      // The mesh's scale applies in the link frame, under the visual's origin.
+      model.nodes[0].rest =
+          Eigen::Affine3f(Eigen::Scaling(Eigen::Vector3f(geometry.scale.cast<float>()))) *
+          model.nodes[0].rest;
+      return model;
+    }
+    case UrdfGeometry::Kind::kBox:
+      return engine::makeModel({engine::makeBox(size)}, {{0.7f, 0.7f, 0.72f}}, "box");
+    case UrdfGeometry::Kind::kCylinder: {  // URDF cylinders are centred on the origin along z
+      engine::Mesh mesh = engine::makeCylinder(size.x(), size.y());
+      for (auto& p : mesh.positions) p.z() -= 0.5f * size.y();
+      return engine::makeModel({mesh}, {{0.7f, 0.7f, 0.72f}}, "cylinder");
+    }
+    case UrdfGeometry::Kind::kSphere:
+      return engine::makeModel({engine::makeSphere(size.x())}, {{0.7f, 0.7f, 0.72f}}, "sphere");
+  }
+  return {};
+}
+
+// Every visual of a URDF robot, placed by forward kinematics at its rest configuration:
+// the script's explicit joint values, else the zero configuration (the shipped arm's
+// "vertical" non-obstructive pose), clamped into the joint limits.
+void appendRobotLinks(const ActorSpec& actor, ShotScene& scene) {
+  const UrdfRobot robot = parseUrdfFile(actor.urdf.string());
+  RobotInstances links{actor.name, toKinematicTree(robot), {}, actor.world_from_base, {}};
+  const planner::KinematicTree& tree = links.tree;
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(tree.dof());
+  if (static_cast<int>(actor.rest_joints_rad.size()) == tree.dof())
+    q = Eigen::Map<const Eigen::VectorXd>(actor.rest_joints_rad.data(), tree.dof());
+  q = tree.clampToLimits(q);
+  links.rest_q = q;
+  std::vector<Eigen::Isometry3d> world_from_link;
+  tree.forwardKinematics(q, world_from_link, actor.world_from_base);
+  for (const UrdfLink& link : robot.links) {
+    const int index = tree.findLink(link.name);
+    if (index < 0) continue;
+    for (size_t v = 0; v < link.visuals.size(); ++v) {
+      const UrdfGeometry& visual = link.visuals[v];
+      engine::Model model = visualModel(visual, actor);
+      for (engine::Material& material : model.materials)
+        material.base_color = visual.color.cast<float>();
+      if (model.materials.empty()) {
+        engine::Material material;
+        material.base_color = visual.color.cast<float>();
+        model.materials.push_back(material);
+        for (engine::Mesh& mesh : model.meshes) mesh.material = 0;
+      }
+      std::string name = actor.name + "/" + link.name;
+      if (v > 0) name += "#" + std::to_string(v + 1);
+      links.visuals.push_back(
+          {add(scene, name, std::move(model),
+               toFloat(world_from_link[static_cast<size_t>(index)] * visual.origin)),
+           index, visual.origin});
+    }
+  }
+  scene.robots.push_back(std::move(links));
+}
+
+}  // namespace
+
+int ShotScene::find(const std::string& name) const {
+  for (size_t i = 0; i < instances.size(); ++i)
+    if (instances[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+ShotScene loadShotScene(const Shot& shot) {
+  ShotScene scene;
+  std::map<std::string, float> prop_top_world;  // prop name -> world z of its top
+  for (const PropSpec& prop : shot.props) {
+    struct {
+      engine::Model model;
+      Eigen::Affine3f world_from_model;
+    } p{loadOrReport(prop.asset, prop.where), toFloat(prop.world_from_prop)};
+    const auto bounds = engine::modelBounds(p.model, engine::Pose(p.model).worldTransforms());
+    float top = -1e30f;
+    for (int c = 0; c < 8; ++c)
+      top = std::max(
+          top, (p.world_from_model * bounds.corner(static_cast<Eigen::AlignedBox3f::CornerType>(c)))
+                   .z());
+    prop_top_world[prop.name] = top;
+    add(scene, prop.name, std::move(p.model), p.world_from_model);
+  }
+  for (const ActorSpec& actor : shot.actors) {
+    // Humanoids stand in their asset's rest pose, robots in their rest configuration, until
+    // an animation poses them.
+    if (!actor.asset.empty())
+      add(scene, actor.name, loadOrReport(actor.asset, actor.where),
+          toFloat(actor.world_from_base));
+    if (!actor.urdf.empty()) appendRobotLinks(actor, scene);
+  }
+  for (const ObjectSpec& object : shot.objects) {
+    struct {
+      engine::Model model;
+      Eigen::Affine3f world_from_model;
+    } p{loadOrReport(object.asset, object.where), toFloat(object.world_from_object)};
+    if (!object.support_height_known) {
+      // Rest the object's lowest point on the support's top.
+      const auto it = prop_top_world.find(object.support);
+      if (it == prop_top_world.end())
+        throw InputError(object.where, "object '" + object.name + "' rests on '" + object.support +
+                                           "', which is not a prop of this scene");
+      const auto bounds = engine::modelBounds(p.model, engine::Pose(p.model).worldTransforms());
+      float bottom = 1e30f;
+      for (int c = 0; c < 8; ++c)
+        bottom = std::min(bottom, (p.world_from_model *
+                                   bounds.corner(static_cast<Eigen::AlignedBox3f::CornerType>(c)))
+                                      .z());
+      p.world_from_model.pretranslate(Eigen::Vector3f(0, 0, it->second - bottom));
+    }
+    add(scene, object.name, std::move(p.model), p.world_from_model);
+  }
+  return scene;
+}
+
+}  // namespace intent::app
