@@ -32,6 +32,8 @@ intent_add_tests(engine intent_engine "unit")
 intent_add_tests(app intent_app "unit")
 # Golden-image (snapshot) tests render through llvmpipe: slow under sanitizers, so their own label.
 intent_add_tests(snapshot intent_app "snapshot")
+# The render farm on a one-node Slurm cluster it starts itself (root only; skips otherwise).
+intent_add_tests(farm intent_app "farm")
 
 if(INTENT_BENCHMARKS)
   add_subdirectory(bench)
