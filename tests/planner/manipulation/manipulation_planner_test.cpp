@@ -136,6 +136,57 @@ ManipulationProblem makeProblem(double x, double y, double swivel_limit_rad = 2.
   return problem;
 }
 
+// A wide box held between both palms: two-arm grasps made from the same natural posture of
+// both arms, turned together about the box's axis by -20, 0, 20 degrees.
+ManipulationProblem makeTwoArmProblem() {
+  ManipulationProblem problem;
+  problem.actors.push_back(makeHuman(2.0944));
+  const ActorModel& human = problem.actors.front();
+  ObstacleModel table;
+  table.name = "table";
+  table.mesh = makeBoxMesh("table", Eigen::Vector3d(1.4, 0.5, 0.04));
+  table.world_from_prop.translation() = Eigen::Vector3d(0, 0.6, kTableTop - 0.02);
+  table.top_z_m = kTableTop;
+  problem.obstacles.push_back(table);
+  std::vector<Eigen::Isometry3d> hands;
+  for (int a = 0; a < 2; ++a) {
+    const PlanArm& arm = human.info.arms[a];
+    Eigen::VectorXd q = human.rest_q;
+    q[arm.arm_variables[HumanArm::kYaw]] = -0.2;
+    q[arm.arm_variables[HumanArm::kElevation]] = 0.5;
+    q[arm.arm_variables[HumanArm::kElbowFlexion]] = 0.9;
+    hands.push_back(human.human->tree().linkPose(q, arm.effector_link, human.world_from_base));
+  }
+  const Eigen::Vector3d right = hands[0] * Eigen::Vector3d(0, 0, -0.1);
+  const Eigen::Vector3d left = hands[1] * Eigen::Vector3d(0, 0, -0.1);
+  const Eigen::Vector3d centre = 0.5 * (right + left);
+  const double width = (right - left).norm() - 0.04;  // palms 2 cm clear of the faces
+  ObjectModel box;
+  box.name = "wide_box";
+  box.mesh = makeBoxMesh("wide_box", Eigen::Vector3d(width, 0.08, kBoxHeight));
+  box.world_from_object.translation() = Eigen::Vector3d(0, centre.y(), kTableTop + kBoxHeight / 2);
+  box.support = "table";
+  box.grasps.object = "wide_box";
+  for (int k = -1; k <= 1; ++k) {
+    Grasp grasp;
+    grasp.id = static_cast<int>(box.grasps.grasps.size());
+    grasp.grasp_class = GraspClass::kTwoArm;
+    grasp.family = "between_palms";
+    for (int a = 0; a < 2; ++a) {
+      GraspEffector e;
+      e.effector = human.info.arms[a].effector;
+      e.object_from_effector =
+          Eigen::AngleAxisd(k * 20.0 * std::numbers::pi / 180, Eigen::Vector3d::UnitZ()) *
+          Eigen::Translation3d(-centre) * hands[a];
+      e.posture = "open";
+      grasp.effectors.push_back(e);
+    }
+    box.grasps.grasps.push_back(grasp);
+  }
+  problem.objects.push_back(box);
+  return problem;
+}
+
 TaskGoal placeAt(double x, double y) {
   TaskGoal goal;
   goal.verb = TaskGoal::Verb::kPlace;
@@ -252,6 +303,52 @@ TEST(ManipulationPlanner, CarryingAcrossTheBodyNeedsAHandChange) {
   // During every regrasp some hand holds the box.
   for (const PlanSegment& s : plan.segments)
     if (s.kind == SegmentKind::kRegrasp) EXPECT_FALSE(s.holds[0].holders.empty());
+}
+
+TEST(ManipulationPlanner, WithoutRegraspPointsTheCarryAcrossFails) {
+  // The same task with list resets switched off: the object path cannot be found, which shows
+  // that the hand change above comes from the modified RPP's reset.
+  ManipulationProblem problem = makeProblem(0.3, 0.5, 0.0);
+  problem.tasks.push_back(placeAt(-0.3, 0.5));
+  ManipulationSettings settings = fastSettings();
+  settings.object_path.reset_lists = false;
+  settings.time_limit_s = 5;
+  const ManipulationPlan plan = planManipulation(problem, settings);
+  ASSERT_FALSE(plan.status.ok());
+  EXPECT_NE(plan.status.message.find("object path"), std::string::npos) << plan.status.message;
+}
+
+TEST(ManipulationPlanner, TwoHandsCarryTheWideBoxTogether) {
+  ManipulationProblem problem = makeTwoArmProblem();
+  TaskGoal lift;
+  lift.verb = TaskGoal::Verb::kMove;
+  lift.object = 0;
+  lift.position_m = problem.objects[0].world_from_object.translation() + Eigen::Vector3d(0, 0, 0.1);
+  lift.text = "move wide_box up";
+  problem.tasks.push_back(lift);
+  const ManipulationPlan plan = planManipulation(problem, fastSettings());
+  ASSERT_TRUE(plan.status.ok()) << plan.status.message;
+  const Eigen::Isometry3d end = plan.segments.back().path.back().world_from_object[0];
+  EXPECT_LT((end.translation() - *lift.position_m).norm(), 1e-9);
+  int transfers = 0;
+  for (const PlanSegment& s : plan.segments) {
+    if (s.kind != SegmentKind::kTransfer) continue;
+    ++transfers;
+    ASSERT_EQ(s.holds[0].holders.size(), 2u);  // both hands, all the way
+    for (const ArmGrasp& holder : s.holds[0].holders) {
+      const Eigen::Isometry3d grip0 = effectorPose(problem, s.path.front(), holder).inverse() *
+                                      s.path.front().world_from_object[0];
+      for (const PlanWaypoint& w : s.path) {
+        const Eigen::Isometry3d grip =
+            effectorPose(problem, w, holder).inverse() * w.world_from_object[0];
+        EXPECT_LT((grip.translation() - grip0.translation()).norm(), 1e-6);
+      }
+    }
+  }
+  EXPECT_GE(transfers, 1);
+  // The move ends holding: two grasps, no release.
+  for (const PlanEvent& e : plan.events) EXPECT_EQ(e.kind, PlanEvent::Kind::kGrasp);
+  EXPECT_EQ(plan.events.size(), 2u);
 }
 
 TEST(ManipulationPlanner, UnreachableGoalFailsNamingTheStage) {
