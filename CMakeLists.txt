@@ -28,9 +28,16 @@ find_package(PkgConfig REQUIRED)
 
 include_directories(${PROJECT_SOURCE_DIR})
 
-# Where the data directories live at run time (shaders/, assets/). The binary also
-# looks beside itself, so a moved build tree still finds them via INTENT_DATA_DIR.
+# Where the data directories live at run time (shaders/, assets/): engine::dataDirectory() looks
+# at $INTENT_DATA_DIR, then <bin>/../share/intent (an installed tree), then this source tree.
 add_compile_definitions(INTENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" INTENT_VERSION="${PROJECT_VERSION}")
+
+# The layering rule (planner/ and engine/ never include each other, app/ or YAML; planner/ does no
+# I/O): checked on every build, which fails when an include breaks it.
+add_custom_target(layering_check ALL
+                  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P
+                          ${PROJECT_SOURCE_DIR}/cmake/check_layering.cmake
+                  COMMENT "Checking the layering rule (cmake/check_layering.cmake)")
 
 add_subdirectory(planner)
 add_subdirectory(engine)
@@ -44,3 +51,26 @@ endif()
 if(EXISTS ${PROJECT_SOURCE_DIR}/assets/src/CMakeLists.txt)
   add_subdirectory(assets/src)
 endif()
+
+# Installing: the binary, its shaders and the shipped assets (models, grasp sets, example tasks),
+# laid out so that engine::dataDirectory() finds them from bin/intent:
+#   cmake --install build --prefix P     ->  P/bin/intent, P/share/intent/{shaders,assets}
+install(TARGETS intent RUNTIME DESTINATION bin)
+install(DIRECTORY shaders DESTINATION share/intent)
+install(DIRECTORY assets DESTINATION share/intent PATTERN src EXCLUDE)
+install(FILES README.md DESTINATION share/doc/intent)
+install(DIRECTORY docs/ DESTINATION share/doc/intent)
+
+# A Debian package of the same tree: cpack -G DEB --config build/CPackConfig.cmake. The shared
+# libraries it links are found by dpkg-shlibdeps; the Mesa drivers it loads at run time (not
+# linked) and ffmpeg (video) are named here.
+set(CPACK_PACKAGE_NAME intent)
+set(CPACK_PACKAGE_VENDOR "Intent")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Task-level animation of arms and hands: write the task, get the motion")
+set(CPACK_PACKAGE_CONTACT "Intent developers <intent@localhost>")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libgl1-mesa-dri, libegl-mesa0, ffmpeg")
+include(CPack)

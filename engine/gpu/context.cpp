@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "engine/gpu/context_checks.hpp"
 #include "engine/gpu/gl_error.hpp"
 
 namespace intent::engine {
@@ -19,6 +20,18 @@ std::string eglErrorName(EGLint code) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "EGL error 0x%04X", code);
   return buffer;
+}
+
+// Live contexts per EGL display: EGL returns the same display to every lookup of a platform and
+// device, and eglTerminate ends every context on it, so only the last context terminates it.
+gpu_checks::DisplayReferences& displayReferences() {
+  static gpu_checks::DisplayReferences references;
+  return references;
+}
+
+// Terminates `display` unless another live context still uses it.
+void terminateUnlessShared(EGLDisplay display) {
+  if (displayReferences().count(display) == 0) eglTerminate(display);
 }
 
 bool hasExtension(const char* list, const char* name) {
@@ -47,15 +60,26 @@ std::string createOn(EGLDisplay display, EGLContext& context) {
   context = eglCreateContext(display, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attributes);
   if (context == EGL_NO_CONTEXT) {
     const EGLint error = eglGetError();
-    eglTerminate(display);
+    terminateUnlessShared(display);
     return "eglCreateContext(OpenGL 4.5 core): " + eglErrorName(error);
   }
   if (!eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context)) {
     const EGLint error = eglGetError();
     eglDestroyContext(display, context);
-    eglTerminate(display);
+    terminateUnlessShared(display);
     context = EGL_NO_CONTEXT;
     return "eglMakeCurrent(surfaceless): " + eglErrorName(error);
+  }
+  // The context is current: it must answer GL_VERSION with 4.5 or later.
+  const char* version = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+  const auto parsed = gpu_checks::parseGlVersion(version);
+  if (!parsed || !gpu_checks::atLeast45(*parsed)) {
+    const std::string shown = version ? std::string("'") + version + "'" : "NULL";
+    eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    eglDestroyContext(display, context);
+    terminateUnlessShared(display);
+    context = EGL_NO_CONTEXT;
+    return "GL_VERSION is " + shown + ", need OpenGL 4.5 or later";
   }
   return "";
 }
@@ -124,13 +148,17 @@ GlContext::GlContext() {
     EGLDisplay display =
         std::strcmp(platform, "device") == 0 ? hardwareDeviceDisplay(why) : surfacelessDisplay(why);
     EGLContext context = EGL_NO_CONTEXT;
-    if (display != EGL_NO_DISPLAY) why = createOn(display, context);
+    // A lookup may fail without saying why: a null display is a failure all the same.
+    why = gpu_checks::displayFailure(display, why, eglErrorName(eglGetError()));
+    if (why.empty()) why = createOn(display, context);
     if (why.empty()) {
+      displayReferences().acquire(display);
       display_ = display;
       context_ = context;
       platform_ = platform;
-      renderer_ = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-      version_ = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+      const char* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+      renderer_ = renderer ? renderer : "unknown renderer";
+      version_ = reinterpret_cast<const char*>(glGetString(GL_VERSION));  // checked by createOn
       return;
     }
     report += std::string(report.empty() ? "" : "; ") + platform + ": " + why;
@@ -162,11 +190,18 @@ GlContext& GlContext::operator=(GlContext&& other) noexcept {
   return *this;
 }
 
+void GlContext::makeCurrent() const {
+  if (display_ == nullptr || context_ == nullptr)
+    throw GpuError("makeCurrent on a moved-from GlContext");
+  if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
+    throw GpuError("eglMakeCurrent: " + eglErrorName(eglGetError()));
+}
+
 void GlContext::release() noexcept {
   if (display_ == nullptr) return;
   eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
   if (context_ != nullptr) eglDestroyContext(display_, context_);
-  eglTerminate(display_);
+  if (displayReferences().release(display_)) eglTerminate(display_);
   display_ = context_ = nullptr;
 }
 

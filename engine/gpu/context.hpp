@@ -24,6 +24,10 @@ class GlContext {
   GlContext(const GlContext&) = delete;
   GlContext& operator=(const GlContext&) = delete;
 
+  // Makes this context current on the calling thread again (after another context was made or
+  // destroyed). Throws GpuError when EGL refuses (e.g. its display was terminated).
+  void makeCurrent() const;
+
   // "surfaceless" or "device".
   const std::string& platform() const { return platform_; }
   // GL_RENDERER and GL_VERSION, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)", "4.5 (Core Profile)

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <vector>
 
+#include "engine/assets/data_directory.hpp"
 #include "engine/gpu/gl_error.hpp"
 
 namespace intent::engine {
@@ -18,12 +19,15 @@ std::string readSource(const std::filesystem::path& path) {
   return text.str();
 }
 
-// Inserts `defines` right after the first line (the #version directive).
+// Inserts `defines` right after the first line (the #version directive), then a #line directive
+// so that the driver's messages give the line numbers of the file, not of the edited text.
 std::string withDefines(const std::string& source, const std::string& defines) {
   if (defines.empty()) return source;
   const size_t end = source.find('\n');
   if (end == std::string::npos) return source + "\n" + defines;
-  return source.substr(0, end + 1) + defines + source.substr(end + 1);
+  std::string block = defines;
+  if (!block.empty() && block.back() != '\n') block += '\n';
+  return source.substr(0, end + 1) + block + "#line 2\n" + source.substr(end + 1);
 }
 
 GLuint compile(GLenum stage, const std::filesystem::path& path, const std::string& defines) {
@@ -49,7 +53,7 @@ GLuint compile(GLenum stage, const std::filesystem::path& path, const std::strin
 
 std::filesystem::path shaderDirectory() {
   if (const char* dir = std::getenv("INTENT_SHADER_DIR")) return dir;
-  return std::filesystem::path(INTENT_SOURCE_DIR) / "shaders";
+  return dataDirectory() / "shaders";
 }
 
 GlProgram loadProgram(const std::string& vertex_file, const std::string& fragment_file,

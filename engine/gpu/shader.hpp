@@ -9,7 +9,7 @@
 
 namespace intent::engine {
 
-// The folder holding the GLSL sources: $INTENT_SHADER_DIR if set, else <repo>/shaders.
+// The folder holding the GLSL sources: $INTENT_SHADER_DIR if set, else dataDirectory()/shaders.
 std::filesystem::path shaderDirectory();
 
 // Compiles `vertex_file` and `fragment_file` (names relative to shaderDirectory()), with

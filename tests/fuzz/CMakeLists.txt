@@ -15,8 +15,8 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
-add_compile_options(-fsanitize=address,fuzzer-no-link -fno-omit-frame-pointer)
-add_link_options(-fsanitize=address)
+add_compile_options(-fsanitize=address,undefined,fuzzer-no-link -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+add_link_options(-fsanitize=address,undefined)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
@@ -40,3 +40,15 @@ add_executable(task_script_fuzz
 target_compile_definitions(task_script_fuzz PRIVATE INTENT_TEST_DIR="${INTENT_ROOT}/tests")
 target_link_options(task_script_fuzz PRIVATE -fsanitize=fuzzer)
 target_link_libraries(task_script_fuzz PRIVATE intent_engine yaml-cpp PkgConfig::URDFDOM)
+
+# The URDF reader alone (robots in task scripts reach it too, but through many other checks).
+add_executable(urdf_fuzz
+  urdf_fuzz.cpp
+  ${INTENT_ROOT}/app/urdf.cpp
+  ${INTENT_ROOT}/app/diagnostic.cpp
+  ${INTENT_ROOT}/app/did_you_mean.cpp
+  ${INTENT_ROOT}/planner/kinematics/kinematic_tree.cpp
+  ${INTENT_ROOT}/planner/common/random.cpp
+  ${INTENT_ROOT}/planner/common/status.cpp)
+target_link_options(urdf_fuzz PRIVATE -fsanitize=fuzzer)
+target_link_libraries(urdf_fuzz PRIVATE Eigen3::Eigen PkgConfig::URDFDOM)

@@ -47,10 +47,7 @@ TEST(Renderer, UnknownPlatformIsRefusedClearly) {
   unsetenv("INTENT_EGL_PLATFORM");
 }
 
-TEST(Renderer, ContextIsOpenGl45Core) {
-  Renderer renderer;
-  EXPECT_NE(renderer.description().find("4.5"), std::string::npos) << renderer.description();
-}
+// The context's version (4.5 or later, as a GPU driver's 4.6) is tested in gl_context_test.cpp.
 
 }  // namespace
 }  // namespace intent::engine

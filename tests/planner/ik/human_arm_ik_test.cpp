@@ -152,6 +152,7 @@ TEST(HumanArmIk, InfeasibleHandOrientationIsAJointLimitFailure) {
 TEST(HumanArmIk, EveryAnswerIsWithinLimits) {
   const HumanArm arm = makeArm(ArmSide::kLeft);
   const HumanArmIk ik(arm);
+  int solved = 0;
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
     Random rng(seed);
     for (int i = 0; i < 100; ++i) {
@@ -164,11 +165,16 @@ TEST(HumanArmIk, EveryAnswerIsWithinLimits) {
                             .toRotationMatrix();
       HumanArmIkSolution solution;
       if (!ik.solve(target, solution).ok()) continue;
+      ++solved;
       ASSERT_TRUE(arm.tree().withinLimits(solution.q));
       ASSERT_LT(positionError(arm.handPose(solution.q), target), 1e-8);
       ASSERT_LT(orientationError(arm.handPose(solution.q), target), 1e-8);
     }
   }
+  // Not vacuous: the checks above ran on enough answers. Random orientations make most targets
+  // unreachable within the wrist's limits: 156 of the 2000 are solved with these seeds (Dec 2026);
+  // the floor leaves room for small changes in the IK and catches one that stops answering.
+  EXPECT_GE(solved, 140) << "of 2000 random targets";
 }
 
 // Fit y(t) = c + a cos t + b sin t; returns R^2 and the phase atan2(b, a).

@@ -1,0 +1,2 @@
+grasps:
+  - {name: side, arms: 1

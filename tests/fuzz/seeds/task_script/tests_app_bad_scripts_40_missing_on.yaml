@@ -1,0 +1,15 @@
+# expect: 40_missing_on.yaml:15:17: error: expected 'on' after 'put glasses', got 'head'; tasks are: put X on SITE, move X to SITE|[x, y, z], give X to ACTOR, pick up X, place X on SURFACE [at [x, y]] [yaw DEG], hold X
+props:
+  - {name: table, asset: ../files/box.glb, position: [0.55, 0, 0]}
+actors:
+  - {name: human, asset: ../files/box.glb, seat: {swivel: true}}
+  - {name: robot, urdf: ../files/arm.urdf, position: [0.9, 0.4, 0.72]}
+objects:
+  - name: glasses
+    asset: ../files/tri.obj
+    grasps: ../files/grasps.yaml
+    on: {surface: table, at: [0.45, 0.10], yaw: 90}
+sites:
+  head: {actor: human, bone: head, offset: [0, 0.09, 0.03]}
+tasks:
+  - put glasses head

@@ -1,0 +1,13 @@
+# expect: 52_unknown_surface.yaml:11:19: error: unknown prop 'tabel' as the surface (did you mean 'table'?)
+props:
+  - {name: table, asset: ../files/box.glb, position: [0.55, 0, 0]}
+actors:
+  - {name: human, asset: ../files/box.glb, seat: {swivel: true}}
+  - {name: robot, urdf: ../files/arm.urdf, position: [0.9, 0.4, 0.72]}
+objects:
+  - name: glasses
+    asset: ../files/tri.obj
+    grasps: ../files/grasps.yaml
+    on: {surface: tabel, at: [0.45, 0.10], yaw: 90}
+sites:
+  head: {actor: human, bone: head, offset: [0, 0.09, 0.03]}

@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# Installs Intent the two ways a user would and renders the shipped demo with the installed
+# binary, from a folder outside both the source and the build tree:
+#   1. cmake --install BUILD --prefix P       ->  P/bin/intent render P/share/intent/assets/tasks/demo.yaml
+#   2. cpack -G DEB                            ->  the .deb's dependencies and contents, then the
+#                                                 packaged binary unpacked into a scratch root
+# Usage: install_and_package_test.sh BUILD_DIR
+set -euo pipefail
+build=$(cd "$1" && pwd)
+scratch=$(mktemp -d)
+trap 'rm -rf "$scratch"' EXIT
+unset INTENT_DATA_DIR INTENT_SHADER_DIR
+
+render_demo() {  # render_demo ROOT: the demo's first frame, small, with ROOT's binary and data
+  local root=$1 out=$2
+  (cd "$scratch" && "$root/bin/intent" render "$root/share/intent/assets/tasks/demo.yaml" -o "$out" \
+     --frames 1-1 --size 320x180 --quiet)
+  local frames
+  frames=$(find "$out" -name '*.png' | wc -l)
+  if [ "$frames" -ne 1 ]; then echo "FAIL: $root rendered $frames frames, expected 1"; exit 1; fi
+}
+
+# 1. cmake --install
+cmake --install "$build" --prefix "$scratch/prefix" >/dev/null
+for f in bin/intent share/intent/shaders share/intent/assets/tasks/demo.yaml \
+         share/intent/assets/human/human.glb share/intent/assets/props/glasses.grasps.yaml; do
+  [ -e "$scratch/prefix/$f" ] || { echo "FAIL: install lacks $f"; exit 1; }
+done
+[ ! -e "$scratch/prefix/share/intent/assets/src" ] || { echo "FAIL: the asset generators were installed"; exit 1; }
+render_demo "$scratch/prefix" "$scratch/frames-install"
+echo "install: ok"
+
+# 2. the Debian package
+(cd "$scratch" && cpack -G DEB --config "$build/CPackConfig.cmake" -B "$scratch/package" >/dev/null)
+deb=$(find "$scratch/package" -maxdepth 1 -name '*.deb' | head -n 1)
+[ -n "$deb" ] || { echo "FAIL: cpack made no .deb"; exit 1; }
+depends=$(dpkg-deb --field "$deb" Depends)
+echo "Depends: $depends"
+for dependency in libassimp5 libfcl0.7 libyaml-cpp0.7 libspng0 libgl1-mesa-dri libegl-mesa0 ffmpeg; do
+  case "$depends" in *"$dependency"*) ;; *) echo "FAIL: the package does not depend on $dependency"; exit 1;; esac
+done
+dpkg-deb --contents "$deb" | grep -q '\./usr/bin/intent$' || { echo "FAIL: no /usr/bin/intent in the package"; exit 1; }
+dpkg-deb -x "$deb" "$scratch/root"
+render_demo "$scratch/root/usr" "$scratch/frames-deb"
+echo "package: ok ($(basename "$deb"))"
