@@ -1,0 +1,215 @@
+#include "app/loaded_shot.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <limits>
+
+#include "app/diagnostic.hpp"
+
+namespace intent::app {
+
+namespace {
+
+// Reads each model file once; later requests share the first load.
+class ModelCache {
+ public:
+  std::shared_ptr<const engine::Model> load(const std::filesystem::path& file,
+                                            const SourceLocation& where) {
+    const std::string key = file.lexically_normal().string();
+    if (const auto it = models_.find(key); it != models_.end()) return it->second;
+    try {
+      auto model = std::make_shared<const engine::Model>(engine::loadModel(file));
+      models_[key] = model;
+      return model;
+    } catch (const engine::AssetError& e) {
+      throw InputError(where, e.what());
+    }
+  }
+  int count() const { return static_cast<int>(models_.size()); }
+
+ private:
+  std::map<std::string, std::shared_ptr<const engine::Model>> models_;
+};
+
+// TEMPORARY, until the task-script compiler attaches the parsed grasp set to ObjectSpec
+// (app/grasp_set_reader, issue 10's grasp-io work): the grasp file's grasps
+// (docs/grasp-sets.md). The compiler has already validated the file's YAML.
+planner::GraspSet readGraspSetForNow(const ObjectSpec& object) {
+  planner::GraspSet set;
+  set.object = object.name;
+  if (object.grasps.empty()) return set;
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(object.grasps.string());
+  } catch (const YAML::Exception& e) {
+    throw InputError({object.grasps.string(), e.mark.line + 1, e.mark.column + 1}, e.msg);
+  }
+  if (root["object"]) set.object = root["object"].as<std::string>();
+  int id = 0;
+  for (const YAML::Node& g : root["grasps"]) {
+    planner::Grasp grasp;
+    grasp.id = id++;
+    grasp.family = g["family"] ? g["family"].as<std::string>() : "";
+    for (const YAML::Node& e : g["effectors"]) {
+      planner::GraspEffector effector;
+      effector.effector = e["effector"].as<std::string>();
+      const auto p = e["position"].as<std::vector<double>>();
+      const auto q = e["orientation_wxyz"].as<std::vector<double>>();
+      if (p.size() != 3 || q.size() != 4)
+        throw InputError({object.grasps.string(), e.Mark().line + 1, e.Mark().column + 1},
+                         "a grasp effector needs position [x, y, z] and orientation_wxyz [w, x, "
+                         "y, z]");
+      effector.object_from_effector.linear() =
+          Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
+      effector.object_from_effector.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
+      if (e["posture"]) effector.posture = e["posture"].as<std::string>();
+      if (e["fingers"])
+        for (const auto& f : e["fingers"])
+          effector.fingers[f.first.as<std::string>()] = f.second.as<double>();
+      grasp.effectors.push_back(std::move(effector));
+    }
+    grasp.grasp_class = static_cast<planner::GraspClass>(grasp.effectors.size());
+    set.grasps.push_back(std::move(grasp));
+  }
+  return set;
+}
+
+// A closed prism of `sides` faces around the z axis, centred on the origin (URDF cylinder).
+planner::TriangleMesh cylinderMesh(const std::string& name, double radius_m, double length_m) {
+  constexpr int kSides = 16;
+  planner::TriangleMesh mesh;
+  mesh.name = name;
+  const double half = 0.5 * length_m;
+  // Circumscribed polygon, so the prism contains the cylinder.
+  const double r = radius_m / std::cos(M_PI / kSides);
+  for (int i = 0; i < kSides; ++i) {
+    const double a = 2 * M_PI * i / kSides;
+    mesh.vertices.push_back({r * std::cos(a), r * std::sin(a), -half});
+    mesh.vertices.push_back({r * std::cos(a), r * std::sin(a), half});
+  }
+  const int bottom = static_cast<int>(mesh.vertices.size());
+  mesh.vertices.push_back({0, 0, -half});
+  mesh.vertices.push_back({0, 0, half});
+  for (int i = 0; i < kSides; ++i) {
+    const int j = (i + 1) % kSides;
+    mesh.triangles.push_back({2 * i, 2 * j, 2 * j + 1});
+    mesh.triangles.push_back({2 * i, 2 * j + 1, 2 * i + 1});
+    mesh.triangles.push_back({bottom, 2 * j, 2 * i});
+    mesh.triangles.push_back({bottom + 1, 2 * i + 1, 2 * j + 1});
+  }
+  return mesh;
+}
+
+// A URDF collision shape as a mesh in its link's frame.
+planner::TriangleMesh collisionMesh(const UrdfGeometry& geometry, const std::string& name,
+                                    ModelCache& cache, const SourceLocation& where) {
+  planner::TriangleMesh mesh;
+  switch (geometry.kind) {
+    case UrdfGeometry::Kind::kMesh:
+      mesh = staticMesh(*cache.load(geometry.mesh_path, where), name, geometry.scale);
+      break;
+    case UrdfGeometry::Kind::kBox:
+      mesh = planner::makeBoxMesh(name, geometry.size);
+      break;
+    case UrdfGeometry::Kind::kCylinder:
+      mesh = cylinderMesh(name, geometry.size.x(), geometry.size.y());
+      break;
+    case UrdfGeometry::Kind::kSphere: {
+      // A capsule of zero length is a polyhedron around the sphere.
+      mesh = planner::makeCapsuleMesh(name, geometry.size.x() / std::cos(M_PI / 8), 0.0, 8);
+      break;
+    }
+  }
+  for (Eigen::Vector3d& v : mesh.vertices) v = geometry.origin * v;
+  return mesh;
+}
+
+double lowestZ(const planner::TriangleMesh& mesh, const Eigen::Isometry3d& world_from_mesh) {
+  double z = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector3d& v : mesh.vertices) z = std::min(z, (world_from_mesh * v).z());
+  return z;
+}
+
+double highestZ(const planner::TriangleMesh& mesh, const Eigen::Isometry3d& world_from_mesh) {
+  double z = -std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector3d& v : mesh.vertices) z = std::max(z, (world_from_mesh * v).z());
+  return z;
+}
+
+}  // namespace
+
+planner::TriangleMesh staticMesh(const engine::Model& model, const std::string& name,
+                                 const Eigen::Vector3d& scale) {
+  planner::TriangleMesh out;
+  out.name = name;
+  const std::vector<Eigen::Affine3f> node_world = engine::Pose(model).worldTransforms();
+  for (const engine::Mesh& mesh : model.meshes) {
+    if (mesh.skin >= 0) continue;  // skinned meshes deform; their owners model collisions
+    const Eigen::Affine3f placement =
+        mesh.node >= 0 ? node_world[static_cast<size_t>(mesh.node)] : Eigen::Affine3f::Identity();
+    const int base = static_cast<int>(out.vertices.size());
+    for (const Eigen::Vector3f& p : mesh.positions)
+      out.vertices.push_back(scale.cwiseProduct((placement * p).cast<double>()));
+    for (size_t i = 0; i + 2 < mesh.indices.size(); i += 3)
+      out.triangles.push_back({base + static_cast<int>(mesh.indices[i]),
+                               base + static_cast<int>(mesh.indices[i + 1]),
+                               base + static_cast<int>(mesh.indices[i + 2])});
+  }
+  return out;
+}
+
+LoadedShot loadShot(Shot shot) {
+  LoadedShot loaded;
+  ModelCache cache;
+  for (const PropSpec& prop : shot.props) {
+    LoadedProp p;
+    p.model = cache.load(prop.asset, prop.where);
+    p.mesh = staticMesh(*p.model, prop.name);
+    if (p.mesh.triangles.empty())
+      throw InputError(prop.where, "prop '" + prop.name + "': its model '" + prop.asset.string() +
+                                       "' has no static triangles to collide with");
+    p.top_z_m = prop.top_height_m ? prop.world_from_prop.translation().z() + *prop.top_height_m
+                                  : highestZ(p.mesh, prop.world_from_prop);
+    loaded.props.push_back(std::move(p));
+  }
+  for (const ActorSpec& actor : shot.actors) {
+    LoadedActor a;
+    if (!actor.asset.empty()) a.model = cache.load(actor.asset, actor.where);
+    if (!actor.urdf.empty()) {
+      a.robot = parseUrdfFile(actor.urdf.string());
+      for (const UrdfLink& link : a.robot->links)
+        for (size_t i = 0; i < link.collisions.size(); ++i)
+          a.collision.push_back(
+              {link.name, collisionMesh(link.collisions[i],
+                                        actor.name + "." + link.name +
+                                            (i ? "." + std::to_string(i) : std::string()),
+                                        cache, actor.where)});
+    }
+    loaded.actors.push_back(std::move(a));
+  }
+  for (const ObjectSpec& object : shot.objects) {
+    LoadedObject o;
+    o.model = cache.load(object.asset, object.where);
+    o.mesh = staticMesh(*o.model, object.name);
+    if (o.mesh.triangles.empty())
+      throw InputError(object.where, "object '" + object.name + "': its model has no triangles");
+    o.world_from_object = object.world_from_object;
+    if (!object.support_height_known) {
+      const auto prop = std::find_if(shot.props.begin(), shot.props.end(),
+                                     [&](const PropSpec& p) { return p.name == object.support; });
+      if (prop == shot.props.end())
+        throw InputError(object.where, "object '" + object.name + "' rests on '" + object.support +
+                                           "', which is not a prop of this scene");
+      const double top = loaded.props[static_cast<size_t>(prop - shot.props.begin())].top_z_m;
+      o.world_from_object.translation().z() += top - lowestZ(o.mesh, o.world_from_object);
+    }
+    o.grasps = readGraspSetForNow(object);
+    loaded.objects.push_back(std::move(o));
+  }
+  loaded.models_read = cache.count();
+  loaded.shot = std::move(shot);
+  return loaded;
+}
+
+}  // namespace intent::app
