@@ -170,6 +170,8 @@ class TaskPlanner {
   const Eigen::Isometry3d& finalPose() const { return final_pose_; }
   BodyId finalSupport() const { return final_support_; }
   const ManipulationScene& scene() const { return scene_; }
+  // Collision queries run on this task's context.
+  std::int64_t collisionChecks() const { return context_.collisionChecks(); }
 
  private:
   // Goal pose per verb (docs/manipulation.md).
@@ -892,6 +894,7 @@ ManipulationPlan planManipulation(const ManipulationProblem& problem,
     TaskPlanner planner(problem, t, state, settings, rng, plan.stats, t0);
     std::vector<Piece> pieces;
     const Status status = planner.plan(pieces);
+    plan.stats.collision_checks += planner.collisionChecks();
     if (!status.ok()) {
       plan.status = Status::failure(
           status.code, "task " + std::to_string(t + 1) + " '" + goal.text + "': " + status.message);

@@ -277,7 +277,8 @@ TEST(ManipulationPlanner, PlacesTheBoxWithTheObjectRigidlyHeld) {
   ASSERT_GE(plan.events.size(), 2u);
   EXPECT_EQ(plan.events.front().kind, PlanEvent::Kind::kGrasp);
   EXPECT_EQ(plan.events.back().kind, PlanEvent::Kind::kRelease);
-  EXPECT_GT(plan.stats.collision_checks + plan.stats.ik_calls, 0);
+  EXPECT_GT(plan.stats.collision_checks, 0);
+  EXPECT_GT(plan.stats.ik_calls, 0);
 }
 
 TEST(ManipulationPlanner, CarryingAcrossTheBodyNeedsAHandChange) {
