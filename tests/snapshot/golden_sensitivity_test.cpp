@@ -75,19 +75,26 @@ TEST(GoldenSensitivity, FingerMovedFiveMillimetresFails) {
   ASSERT_TRUE(proximal && intermediate);
   const float length = model.nodes[static_cast<size_t>(*intermediate)].rest.translation().norm();
   ASSERT_GT(length, 0.02f);
-  const float angle = 2 * std::asin(0.005f / (2 * length));  // chord of 5 mm
-  engine::Pose pose(model);
-  pose.setLocal(*proximal, model.nodes[static_cast<size_t>(*proximal)].rest *
-                               Eigen::AngleAxisf(angle, Eigen::Vector3f::UnitX()));
-  engine::Scene moved = g.frame;
-  moved.instances[static_cast<size_t>(human)].node_transforms = pose.worldTransforms();
-  // The joint really moved 5 mm in the world.
+  // Bending by `angle` about the joint's local x axis; the angle is refined (the displacement
+  // is a smooth, nearly linear function of it) until the joint moves 5 mm in the world.
   const auto before = engine::Pose(model).worldTransforms();
-  const auto after = pose.worldTransforms();
-  EXPECT_NEAR((after[static_cast<size_t>(*intermediate)].translation() -
-               before[static_cast<size_t>(*intermediate)].translation())
-                  .norm(),
-              0.005f, 1e-5f);
+  auto bent = [&](float angle) {
+    engine::Pose pose(model);
+    pose.setLocal(*proximal, model.nodes[static_cast<size_t>(*proximal)].rest *
+                                 Eigen::AngleAxisf(angle, Eigen::Vector3f::UnitX()));
+    return pose;
+  };
+  auto displacement = [&](float angle) {
+    const auto after = bent(angle).worldTransforms();
+    return (after[static_cast<size_t>(*intermediate)].translation() -
+            before[static_cast<size_t>(*intermediate)].translation())
+        .norm();
+  };
+  float angle = 2 * std::asin(0.005f / (2 * length));
+  for (int i = 0; i < 4; ++i) angle *= 0.005f / displacement(angle);
+  EXPECT_NEAR(displacement(angle), 0.005f, 1e-6f);
+  engine::Scene moved = g.frame;
+  moved.instances[static_cast<size_t>(human)].node_transforms = bent(angle).worldTransforms();
   const engine::Image image = sharedRenderer().render(moved, g.camera);
   const Tolerance t;
   const Comparison c = compareImages(image, reference(), t.max_channel_difference);

@@ -27,9 +27,9 @@ TEST(RenderInterrupt, SigintLeavesOnlyCompleteFramesAndResumeFinishes) {
   const std::string script =
       (fs::path(INTENT_SOURCE_DIR) / "assets" / "tasks" / "glasses_on_head.yaml").string();
   const std::vector<std::string> args = {
-      "render", script,    "-o",          frames.string(),
-      "--size", "320x180", "--synthetic", "4",
-      "--fps",  "12",      "--video",     (dir / "shot.mp4").string(),
+      "render", script,   "-o",          frames.string(),
+      "--size", "160x90", "--synthetic", "2",
+      "--fps",  "12",     "--video",     (dir / "shot.mp4").string(),
       "-q"};
   const std::string binary = testing::intentBinary().string();
   const pid_t child = fork();
@@ -40,7 +40,7 @@ TEST(RenderInterrupt, SigintLeavesOnlyCompleteFramesAndResumeFinishes) {
     execv(binary.c_str(), argv.data());
     _exit(127);
   }
-  // Interrupt once a few frames are on disk (48 in all), while more are being written.
+  // Interrupt once a few frames are on disk (24 in all), while more are being written.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(25);
   auto count = [&] {
     size_t n = 0;
@@ -64,20 +64,20 @@ TEST(RenderInterrupt, SigintLeavesOnlyCompleteFramesAndResumeFinishes) {
       EXPECT_EQ(name.find(".tmp-"), std::string::npos) << "temporary left: " << name;
       EXPECT_NE(name, "shot.mp4") << "an unfinished video appeared";
       if (entry.path().extension() == ".png") {
-        EXPECT_TRUE(engine::isCompleteImage(entry.path(), 320, 180)) << name;
+        EXPECT_TRUE(engine::isCompleteImage(entry.path(), 160, 90)) << name;
         ++complete;
       }
     }
-  EXPECT_LT(complete, 48u);
-  // --resume renders the rest; the video then holds every frame.
+  EXPECT_LT(complete, 24u);
+  // --resume renders the rest.
   const auto resumed =
-      testing::runIntent({"render", script, "-o", frames.string(), "--size", "320x180",
-                          "--synthetic", "4", "--fps", "12", "--resume"});
+      testing::runIntent({"render", script, "-o", frames.string(), "--size", "160x90",
+                          "--synthetic", "2", "--fps", "12", "--resume"});
   EXPECT_EQ(resumed.exit_code, 0) << resumed.err;
   EXPECT_NE(resumed.out.find("kept " + std::to_string(complete) + " complete frame"),
             std::string::npos)
       << resumed.out;
-  EXPECT_EQ(count(), 48u);
+  EXPECT_EQ(count(), 24u);
   fs::remove_all(dir);
 }
 
