@@ -1,0 +1,30 @@
+# A sequence on two objects (issue 10): the human moves the mug to the other side of the table,
+# then puts the glasses on. The object not acted on is an obstacle where it stands; the world
+# carries over from one task to the next.
+name: two_objects
+fps: 24
+camera: {position: [1.9, -1.5, 1.5], look_at: [0.35, 0.0, 0.95], fov: 40}
+props:
+  - {name: table, asset: ../props/table.glb, position: [0.8, 0, 0]}
+  - {name: chair, asset: ../props/swivel_chair.glb, position: [0, 0, 0]}
+actors:
+  - name: human
+    asset: ../human/human.glb
+    position: [0, 0, 0]
+    seat: {swivel: true, prop: chair}
+    arms: [left, right]
+    rest: arms_out
+objects:
+  - name: mug
+    asset: ../props/mug.glb
+    grasps: ../props/mug.grasps.yaml
+    on: {surface: table, at: [-0.25, -0.2], yaw: 90}
+  - name: glasses
+    asset: ../props/glasses.glb
+    grasps: ../props/glasses.grasps.yaml
+    on: {surface: table, at: [-0.27, 0.12], yaw: 0}
+sites:
+  head: {actor: human, bone: head, offset: [0.04785, 0, 0.0769]}
+tasks:
+  - place mug on table at [-0.25, 0.0] yaw 90
+  - put glasses on head
