@@ -52,13 +52,13 @@ struct SeatBinding {
 // read by poseHuman, humanWorldFromModel and app::bind.
 struct HumanRig {
   std::shared_ptr<const planner::HumanBody> body;  // the planner's human (shared with ActorModel)
-  Eigen::Isometry3d world_from_seat = Eigen::Isometry3d::Identity();  // tree root placement
+  Eigen::Isometry3d world_from_seat = Eigen::Isometry3d::Identity();   // tree root placement
   Eigen::Isometry3d torso_from_model = Eigen::Isometry3d::Identity();  // constant
-  std::vector<BoundBone> bones;         // the moving bones, in model node order (parents first)
-  int hand_node[2] = {-1, -1};          // hand bone node per side (ArmSide order: right, left)
-  Eigen::VectorXd bind_q;               // body configuration that reproduces the rest pose
-  std::optional<SeatBinding> seat;      // the chair prop that turns with the swivel
-  bool from_rig_file = false;           // capsules and finger DOFs came from the rig file
+  std::vector<BoundBone> bones;     // the moving bones, in model node order (parents first)
+  int hand_node[2] = {-1, -1};      // hand bone node per side (ArmSide order: right, left)
+  Eigen::VectorXd bind_q;           // body configuration that reproduces the rest pose
+  std::optional<SeatBinding> seat;  // the chair prop that turns with the swivel
+  bool from_rig_file = false;       // capsules and finger DOFs came from the rig file
 };
 
 // Options for building the human.
@@ -70,6 +70,11 @@ struct HumanActorOptions {
 struct HumanActor {
   planner::ActorModel model;  // info, human, world_from_base, links, rest_q, contact_links
   HumanRig rig;               // for posing the skeleton (renderer, exporter, tests)
+  // Every bone's collision capsule on its link (HumanBody tree link frame), by bone name.
+  std::vector<std::pair<std::string, planner::LinkCapsule>> capsules;
+  // Pairs of link bodies (model.links mesh names) that touch at the rest pose or whose bones
+  // are parent and child: for CollisionWorldSpec::always_allowed.
+  std::vector<std::pair<std::string, std::string>> allowed_self_contacts;
 };
 
 // Builds the planner's human from `actor` (a humanoid: ActorSpec::asset) and its loaded model.

@@ -115,8 +115,8 @@ HandModel::HandModel(ArmSide side, double hand_length_m, std::string prefix) {
     FingerSegment s = segment;
     s.link = tree_.findLink(name);
     segments_.push_back(s);
-    capsules_.push_back({s.link, Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, -s.length_m),
-                         s.radius_m});
+    capsules_.push_back(
+        {s.link, Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, -s.length_m), s.radius_m});
   }
 }
 
@@ -143,12 +143,10 @@ HandModel::HandModel(const HandGeometry& g) : hand_from_bone_(g.hand_from_bone) 
     for (size_t d = 0; d < b.dofs.size(); ++d) {
       const FingerDofSpec& dof = b.dofs[d];
       if (dof.posture_index != next_posture)
-        throw std::invalid_argument("HandModel: DOF '" + dof.name + "' of '" + b.name +
-                                    "' drives posture value " +
-                                    std::to_string(dof.posture_index) + ", expected " +
-                                    std::to_string(next_posture) + " (" +
-                                    (next_posture < kDof ? postureKeys()[next_posture] : "none") +
-                                    ")");
+        throw std::invalid_argument(
+            "HandModel: DOF '" + dof.name + "' of '" + b.name + "' drives posture value " +
+            std::to_string(dof.posture_index) + ", expected " + std::to_string(next_posture) +
+            " (" + (next_posture < kDof ? postureKeys()[next_posture] : "none") + ")");
       ++next_posture;
       if (!(std::abs(dof.axis.norm() - 1.0) < 1e-6))
         throw std::invalid_argument("HandModel: DOF '" + dof.name + "' of '" + b.name +
@@ -156,10 +154,10 @@ HandModel::HandModel(const HandGeometry& g) : hand_from_bone_(g.hand_from_bone) 
       std::string name = dof.name;
       if (!name.empty()) name[0] = static_cast<char>(std::toupper(name[0]));
       const std::string to = d + 1 == b.dofs.size() ? b.name : b.name + "." + dof.name;
-      builder.addJoint(revoluteJoint(b.name + name,
-                                     d == 0 ? b.parent_from_bone : Eigen::Isometry3d::Identity(),
-                                     dof.axis.normalized(), dof.lower, dof.upper, v, a),
-                       from, to);
+      builder.addJoint(
+          revoluteJoint(b.name + name, d == 0 ? b.parent_from_bone : Eigen::Isometry3d::Identity(),
+                        dof.axis.normalized(), dof.lower, dof.upper, v, a),
+          from, to);
       from = to;
     }
   }
@@ -184,11 +182,11 @@ HandModel::HandModel(const HandGeometry& g) : hand_from_bone_(g.hand_from_bone) 
 
 const std::array<std::string, HandModel::kDof>& HandModel::postureKeys() {
   static const std::array<std::string, kDof> keys = {
-      "thumbMetacarpal",   "thumbProximal",    "thumbDistal",      "indexSpread",
-      "indexProximal",     "indexIntermediate", "indexDistal",     "middleSpread",
-      "middleProximal",    "middleIntermediate", "middleDistal",   "ringSpread",
-      "ringProximal",      "ringIntermediate", "ringDistal",       "littleSpread",
-      "littleProximal",    "littleIntermediate", "littleDistal"};
+      "thumbMetacarpal", "thumbProximal",      "thumbDistal",  "indexSpread",
+      "indexProximal",   "indexIntermediate",  "indexDistal",  "middleSpread",
+      "middleProximal",  "middleIntermediate", "middleDistal", "ringSpread",
+      "ringProximal",    "ringIntermediate",   "ringDistal",   "littleSpread",
+      "littleProximal",  "littleIntermediate", "littleDistal"};
   return keys;
 }
 
