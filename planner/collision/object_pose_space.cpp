@@ -1,5 +1,6 @@
 #include "planner/collision/object_pose_space.hpp"
 
+#include <cmath>
 #include <numbers>
 #include <stdexcept>
 
@@ -62,6 +63,19 @@ Eigen::Isometry3d ObjectPoseSpace::pose(const Eigen::VectorXd& q) {
   const double angle = r.norm();
   if (angle > 0.0) pose.linear() = Eigen::AngleAxisd(angle, r / angle).toRotationMatrix();
   return pose;
+}
+
+Eigen::Vector3d ObjectPoseSpace::uniformRotationVector(Random& random) {
+  // Shoemake 1992: three uniforms give a unit quaternion uniform on S^3.
+  const double u1 = random.uniform01(), u2 = random.uniform01(), u3 = random.uniform01();
+  const double a = std::sqrt(1.0 - u1), b = std::sqrt(u1);
+  const double two_pi = 2.0 * std::numbers::pi;
+  Eigen::Quaterniond q(b * std::cos(two_pi * u3), a * std::sin(two_pi * u2),
+                       a * std::cos(two_pi * u2), b * std::sin(two_pi * u3));
+  if (q.w() < 0) q.coeffs() = -q.coeffs();  // angle in [0, pi]
+  const double s = q.vec().norm();
+  if (s < 1e-15) return Eigen::Vector3d::Zero();
+  return (2.0 * std::atan2(s, q.w()) / s) * q.vec();
 }
 
 Eigen::VectorXd ObjectPoseSpace::configuration(const Eigen::Isometry3d& pose) {

@@ -6,6 +6,7 @@
 // origin moves at most |dp| + r |dr| along it, which is the certified displacement bound.
 
 #include "planner/collision/configuration_space.hpp"
+#include "planner/common/random.hpp"
 
 namespace intent::planner {
 
@@ -39,6 +40,9 @@ class ObjectPoseSpace : public ConfigurationSpace {
   static Eigen::Isometry3d pose(const Eigen::VectorXd& q);
   // Configuration of a pose (rotation vector with angle in [0, pi]).
   static Eigen::VectorXd configuration(const Eigen::Isometry3d& pose);
+  // A rotation vector (angle in [0, pi]) drawn uniformly over SO(3) (Haar measure; Shoemake's
+  // uniform unit quaternion), unlike a uniform draw from the rotation-vector box.
+  static Eigen::Vector3d uniformRotationVector(Random& random);
 
  private:
   WorldState base_;

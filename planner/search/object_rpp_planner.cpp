@@ -1,6 +1,7 @@
 #include "planner/search/object_rpp_planner.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <limits>
 #include <memory>
 #include <stdexcept>
@@ -35,13 +36,16 @@ WorkspaceGrid gridFor(const ObjectPoseSpace& space, const ObjectRppSettings& set
 }  // namespace
 
 ObjectRpp::ObjectRpp(const ObjectPoseSpace& space, ObjectRppSettings settings)
-    : space_(space),
+    : started_(std::chrono::steady_clock::now()),
+      space_(space),
       settings_(std::move(settings)),
       control_points_(settings_.control_points.empty()
                           ? defaultControlPoints(space.world().mesh(space.world().objectBody()))
                           : settings_.control_points),
       grid_(gridFor(space, settings_)),
-      field_(computeObstacleDistance(grid_)) {
+      field_(computeObstacleDistance(grid_)),
+      build_time_s_(
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count()) {
   if (control_points_.size() < 3) {
     throw std::invalid_argument("ObjectRpp: need at least 3 control points");
   }
@@ -67,7 +71,9 @@ PlannerResult ObjectRpp::solve(const PlanningProblem& problem,
                                     "ObjectRpp: the problem's space is not the planner's");
     return result;
   }
-  // One NF2 per control point, its goal the point's position at the goal pose.
+  // One NF2 per control point, its goal the point's position at the goal pose. Their time
+  // counts against the limit and in the reported time.
+  const TerminationClock clock(termination);
   const Eigen::Isometry3d goal_pose = ObjectPoseSpace::pose(problem.goal);
   auto fields = std::make_shared<std::vector<NavigationFunction>>();
   for (const Eigen::Vector3d& point : control_points_) {
@@ -87,7 +93,14 @@ PlannerResult ObjectRpp::solve(const PlanningProblem& problem,
   RppSettings rpp = settings_.rpp;
   rpp.step = step_;
   rpp.goal_connect_distance = 3.0 * settings_.cell_m;
-  PlannerResult result = runRpp(problem, termination, rpp, potential, accept);
+  const double setup_s = clock.elapsedSeconds();
+  TerminationCondition remaining = termination;
+  if (remaining.time_limit_s > 0) {
+    remaining.time_limit_s = std::max(1e-9, remaining.time_limit_s - setup_s);
+  }
+  PlannerResult result = runRpp(problem, remaining, rpp, potential, accept);
+  result.stats.setup_time_s = setup_s;
+  result.stats.time_s += setup_s;
   return result;
 }
 

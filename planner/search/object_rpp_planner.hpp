@@ -6,6 +6,7 @@
 // object point moves about one cell per orientation step (REFERENCE §4).
 
 #include <array>
+#include <chrono>
 #include <optional>
 
 #include "planner/collision/object_pose_space.hpp"
@@ -49,13 +50,18 @@ class ObjectRpp : public PathPlanner {
   const std::vector<Eigen::Vector3d>& controlPoints() const { return control_points_; }
   // The lattice step (x, y, z, rx, ry, rz).
   const Eigen::VectorXd& step() const { return step_; }
+  // Wall-clock seconds the constructor spent on the grid and its obstacle-distance field (a
+  // solve's own NF2 time is PlannerStats::setup_time_s).
+  double buildSeconds() const { return build_time_s_; }
 
  private:
+  std::chrono::steady_clock::time_point started_;  // construction start (first member)
   const ObjectPoseSpace& space_;
   ObjectRppSettings settings_;
   std::vector<Eigen::Vector3d> control_points_;
   WorkspaceGrid grid_;
   ObstacleDistanceField field_;
+  double build_time_s_ = 0.0;
   Eigen::VectorXd step_;
 };
 

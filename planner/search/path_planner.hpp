@@ -29,7 +29,8 @@ struct PlannerStats {
   std::int64_t collision_checks = 0;  // state collision queries
   std::int64_t distance_queries = 0;  // clearance queries (clearance-certified validation)
   std::int64_t backtracks = 0;        // RPP backtracks
-  double time_s = 0.0;                // wall-clock time of the solve
+  double time_s = 0.0;                // wall-clock time of the solve (setup_time_s included)
+  double setup_time_s = 0.0;          // part of time_s spent building potentials (RPP's NF2)
 };
 
 // Outcome of a solve: on success `path` runs from start to goal exactly and every consecutive

@@ -10,6 +10,7 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 
+#include "planner/collision/object_pose_space.hpp"
 #include "planner/common/random.hpp"
 
 namespace intent::planner {
@@ -57,11 +58,21 @@ class IntentStateSpace : public ob::RealVectorStateSpace {
 class SeededSampler : public ob::StateSampler {
  public:
   SeededSampler(const ob::StateSpace* space, const ConfigurationSpace& cspace, std::uint64_t seed)
-      : ob::StateSampler(space), cspace_(cspace), random_(seed) {}
+      : ob::StateSampler(space),
+        cspace_(cspace),
+        object_space_(dynamic_cast<const ObjectPoseSpace*>(&cspace) != nullptr),
+        random_(seed) {}
   void sampleUniform(ob::State* state) override {
     double* v = state->as<RealState>()->values;
-    for (int i = 0; i < cspace_.dimension(); ++i) {
+    const int n = object_space_ ? 3 : cspace_.dimension();
+    for (int i = 0; i < n; ++i) {
       v[i] = random_.uniform(cspace_.lowerBounds()[i], cspace_.upperBounds()[i]);
+    }
+    // The object's orientation uniformly over SO(3), not over the rotation-vector box (which
+    // crowds samples at large angles).
+    if (object_space_) {
+      const Eigen::Vector3d r = ObjectPoseSpace::uniformRotationVector(random_);
+      for (int i = 0; i < 3; ++i) v[3 + i] = r[i];
     }
   }
   void sampleUniformNear(ob::State* state, const ob::State* near, double distance) override {
@@ -83,6 +94,7 @@ class SeededSampler : public ob::StateSampler {
 
  private:
   const ConfigurationSpace& cspace_;
+  bool object_space_;  // coordinates 3..5 are a rotation vector
   Random random_;
 };
 
