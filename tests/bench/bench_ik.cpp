@@ -2,11 +2,17 @@
 // the same random reachable hand poses (FK of random in-limit joint vectors).
 // One JSON object per line per (solver, arm). Success = position error < 1e-5 m AND
 // orientation error < 1e-4 rad AND every joint within its limits, checked by our FK on
-// whatever joint vector the solver left (whether or not it claimed success).
+// whatever joint vector the solver left (whether or not it claimed success), after wrapping
+// each revolute joint into its limits by whole turns where that is possible.
 // reached_rate: pose within tolerance, limits ignored; answers_within_limits: share of
 // the solver's claimed answers that respect every limit.
+// Fairness: every seeded solver (KDL's LMA and NR_JL, our DLS) runs under the same wall-time
+// budget per pose (TRAC-IK's published 5 ms) with random restarts (TRAC-IK's "KDL-RR"): the
+// middle of the ranges first, then uniform in-limit seeds, until it succeeds. trac_ik_style
+// races KDL-RR against an SQP solve (NLopt SLSQP, joint limits as bounds, sum of squared
+// Cartesian errors) on two threads, first answer wins, TRAC-IK's settings (5 ms, 1e-5).
 //
-//   build/bench_ik [--poses N] [--seed S] [--skip-nr-jl]
+//   build/bench_ik [--poses N] [--seed S] [--budget-ms MS] [--skip-nr-jl]
 
 #include <kdl/chain.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
@@ -14,13 +20,20 @@
 #include <kdl/chainiksolverpos_nr_jl.hpp>
 #include <kdl/chainiksolvervel_pinv.hpp>
 
+#include <nlopt.hpp>
+
 #include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <functional>
+#include <memory>
+#include <numbers>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "app/diagnostic.hpp"
@@ -43,6 +56,68 @@ constexpr double kOrientationTolerance = 1e-4;  // [rad]
 
 // A solver under test: fills q and returns whether it claims success.
 using Solve = std::function<bool(const Eigen::Isometry3d& target, Eigen::VectorXd& q)>;
+// A solver started from a seed.
+using SeededSolve = std::function<bool(const Eigen::Isometry3d& target, const Eigen::VectorXd& seed,
+                                       Eigen::VectorXd& q)>;
+
+double g_budget_s = 0.005;  // wall-time budget per pose (TRAC-IK's published timeout)
+
+// Each revolute joint moved into its limits by whole turns where some turn fits.
+void wrapIntoLimits(const KinematicChain& chain, Eigen::VectorXd& q) {
+  const double turn = 2.0 * std::numbers::pi;
+  for (int j = 0; j < chain.dof(); ++j) {
+    const auto& spec = chain.tree().joint(chain.joints()[j]);
+    if (spec.type != intent::planner::JointType::kRevolute) continue;
+    const double lo = chain.lowerLimits()[j], hi = chain.upperLimits()[j];
+    if (q[j] >= lo && q[j] <= hi) continue;
+    const double shifted = q[j] + turn * std::ceil((lo - q[j]) / turn);  // smallest >= lo
+    if (shifted <= hi) q[j] = shifted;
+  }
+}
+
+// The success test every solver is judged by (after wrapping q).
+bool succeeded(const KinematicChain& chain, const Eigen::Isometry3d& target, Eigen::VectorXd& q) {
+  wrapIntoLimits(chain, q);
+  const Eigen::Isometry3d reached = chain.tipPose(q);
+  return (reached.translation() - target.translation()).norm() < kPositionTolerance &&
+         Eigen::AngleAxisd(reached.linear().transpose() * target.linear()).angle() <
+             kOrientationTolerance &&
+         chain.withinLimits(q);
+}
+
+// Random restarts under the time budget: the middle of the ranges first, then uniform
+// in-limit seeds, until an answer succeeds, the budget is spent or `stop` is raised.
+bool solveWithRestarts(const KinematicChain& chain, const SeededSolve& solve,
+                       const Eigen::Isometry3d& target, Eigen::VectorXd& q,
+                       intent::planner::Random& rng, Clock::time_point deadline,
+                       const std::atomic<bool>* stop = nullptr) {
+  Eigen::VectorXd seed = 0.5 * (chain.lowerLimits() + chain.upperLimits());
+  Eigen::VectorXd answer(chain.dof());
+  bool first = true;
+  while (first || (Clock::now() < deadline && !(stop && stop->load()))) {
+    first = false;
+    solve(target, seed, answer);
+    if (succeeded(chain, target, answer)) {
+      q = answer;
+      return true;
+    }
+    q = answer;
+    for (int j = 0; j < chain.dof(); ++j) {
+      seed[j] = rng.uniform(chain.lowerLimits()[j], chain.upperLimits()[j]);
+    }
+  }
+  return false;
+}
+
+// Restarted solver under the budget, as a Solve.
+Solve restarted(const KinematicChain& chain, SeededSolve solve, std::uint64_t seed) {
+  auto rng = std::make_shared<intent::planner::Random>(seed);
+  return [&chain, solve = std::move(solve), rng](const Eigen::Isometry3d& t, Eigen::VectorXd& q) {
+    const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                             std::chrono::duration<double>(g_budget_s));
+    return solveWithRestarts(chain, solve, t, q, *rng, deadline);
+  };
+}
 
 struct Result {
   std::string solver, arm;
@@ -109,6 +184,7 @@ Result run(const std::string& solver, const std::string& arm, const KinematicCha
     // Every answer is checked, claimed or not: KDL leaves its last iterate in q, and a
     // pose within tolerance counts whatever the return code said.
     r.claimed += claimed;
+    wrapIntoLimits(chain, q);
     const Eigen::Isometry3d reached = chain.tipPose(q);
     const double position = (reached.translation() - target.translation()).norm();
     const double orientation =
@@ -156,42 +232,164 @@ std::vector<Eigen::Isometry3d> randomTargets(const KinematicChain& chain, int n,
   return targets;
 }
 
-// KDL's two position solvers, seeded at the middle of the joint ranges.
+// The SQP half of TRAC-IK: NLopt's SLSQP over the joint box (limits as bounds), minimising the
+// sum of squared Cartesian errors (TRAC-IK's "SumSq"), gradient by forward differences.
+class SqpIk {
+ public:
+  explicit SqpIk(const KinematicChain& chain) : chain_(chain) {}
+  // From `seed`, at most until `deadline`; stops early when `stop` is raised.
+  bool solve(const Eigen::Isometry3d& target, const Eigen::VectorXd& seed, Eigen::VectorXd& q,
+             Clock::time_point deadline, const std::atomic<bool>* stop) const {
+    const int n = chain_.dof();
+    nlopt::opt opt(nlopt::LD_SLSQP, n);
+    std::vector<double> lo(chain_.lowerLimits().data(), chain_.lowerLimits().data() + n);
+    std::vector<double> hi(chain_.upperLimits().data(), chain_.upperLimits().data() + n);
+    opt.set_lower_bounds(lo);
+    opt.set_upper_bounds(hi);
+    Data data{this, &target, stop};
+    opt.set_min_objective(&SqpIk::objective, &data);
+    opt.set_stopval(kPositionTolerance * kPositionTolerance * 1e-2);
+    opt.set_xtol_abs(1e-10);
+    opt.set_maxtime(std::max(1e-6, std::chrono::duration<double>(deadline - Clock::now()).count()));
+    std::vector<double> x(seed.data(), seed.data() + n);
+    for (int j = 0; j < n; ++j) x[j] = std::clamp(x[j], lo[j], hi[j]);
+    double value = 0;
+    try {
+      opt.optimize(x, value);
+    } catch (const std::exception&) {
+      // roundoff-limited or forced stop: keep the last iterate
+    }
+    q = Eigen::Map<const Eigen::VectorXd>(x.data(), n);
+    return true;
+  }
+
+ private:
+  struct Data {
+    const SqpIk* self;
+    const Eigen::Isometry3d* target;
+    const std::atomic<bool>* stop;
+  };
+  double error(const Eigen::Isometry3d& target, const double* x) const {
+    const Eigen::Isometry3d tip =
+        chain_.tipPose(Eigen::Map<const Eigen::VectorXd>(x, chain_.dof()));
+    const Eigen::AngleAxisd rotation(target.linear() * tip.linear().transpose());
+    return (target.translation() - tip.translation()).squaredNorm() +
+           (rotation.angle() * rotation.angle());
+  }
+  static double objective(unsigned n, const double* x, double* grad, void* raw) {
+    const Data& data = *static_cast<const Data*>(raw);
+    if (data.stop && data.stop->load()) throw nlopt::forced_stop();
+    const double f = data.self->error(*data.target, x);
+    if (grad != nullptr) {
+      std::vector<double> probe(x, x + n);
+      for (unsigned j = 0; j < n; ++j) {
+        const double h = 1e-8;
+        probe[j] = x[j] + h;
+        grad[j] = (data.self->error(*data.target, probe.data()) - f) / h;
+        probe[j] = x[j];
+      }
+    }
+    return f;
+  }
+  const KinematicChain& chain_;
+};
+
+// KDL's solvers (LMA; NR_JL = TRAC-IK's KDL-RR) and the TRAC-IK-style race, every one under the
+// same budget with random restarts.
 void runKdl(const std::string& arm, const KinematicChain& chain,
             const std::vector<Eigen::Isometry3d>& targets, bool nr_jl) {
   const KDL::Chain kdl_chain = toKdlChain(chain);
   const int n = chain.dof();
-  KDL::JntArray seed(n), out(n), lower(n), upper(n);
+  KDL::JntArray lower(n), upper(n);
   for (int j = 0; j < n; ++j) {
     lower(j) = chain.lowerLimits()[j];
     upper(j) = chain.upperLimits()[j];
-    seed(j) = 0.5 * (lower(j) + upper(j));
   }
-  const auto copy = [&](Eigen::VectorXd& q) {
-    for (int j = 0; j < n; ++j) q[j] = out(j);
+  // A KDL solver as a SeededSolve (KDL leaves its last iterate in `out`).
+  const auto kdl = [n](auto& solver) {
+    return
+        [n, &solver](const Eigen::Isometry3d& t, const Eigen::VectorXd& seed, Eigen::VectorXd& q) {
+          KDL::JntArray in(n), out(n);
+          for (int j = 0; j < n; ++j) in(j) = seed[j];
+          const bool ok = solver.CartToJnt(in, toKdl(t), out) >= 0;
+          for (int j = 0; j < n; ++j) q[j] = out(j);
+          return ok;
+        };
   };
+  char extra[96];
+  std::snprintf(extra, sizeof extra, ",\"budget_ms\":%.1f,\"restarts\":true", 1e3 * g_budget_s);
   {
     // Unit weights (the default weighs orientation 0.01) so that its stopping test, error
     // norm < 1e-5, implies the success criterion; 500 iterations (default).
     Eigen::Matrix<double, 6, 1> weights = Eigen::Matrix<double, 6, 1>::Ones();
     KDL::ChainIkSolverPos_LMA lma(kdl_chain, weights, 1e-5, 500);
-    print(run("kdl_lma", arm, chain, targets, [&](const Eigen::Isometry3d& t, Eigen::VectorXd& q) {
-      const bool ok = lma.CartToJnt(seed, toKdl(t), out) >= 0;
-      copy(q);
-      return ok;
-    }));
+    Result r = run("kdl_lma_rr", arm, chain, targets, restarted(chain, kdl(lma), 11));
+    r.extra = extra;
+    print(r);
   }
-  if (nr_jl) {
-    KDL::ChainFkSolverPos_recursive fk(kdl_chain);
-    KDL::ChainIkSolverVel_pinv vel(kdl_chain);
-    KDL::ChainIkSolverPos_NR_JL nr(kdl_chain, lower, upper, fk, vel);  // 100 iterations, eps 1e-6
-    print(
-        run("kdl_nr_jl", arm, chain, targets, [&](const Eigen::Isometry3d& t, Eigen::VectorXd& q) {
-          const bool ok = nr.CartToJnt(seed, toKdl(t), out) >= 0;
-          copy(q);
-          return ok;
-        }));
+  if (!nr_jl) return;
+  KDL::ChainFkSolverPos_recursive fk(kdl_chain);
+  KDL::ChainIkSolverVel_pinv vel(kdl_chain);
+  KDL::ChainIkSolverPos_NR_JL nr(kdl_chain, lower, upper, fk, vel, 100, 1e-5);  // TRAC-IK eps
+  {
+    Result r = run("kdl_nr_jl_rr", arm, chain, targets, restarted(chain, kdl(nr), 12));
+    r.extra = extra;
+    print(r);
   }
+  {
+    // TRAC-IK as its README describes it: KDL-RR and SQP on two threads, first answer wins.
+    // The NR solver object is per thread (KDL solvers keep scratch).
+    KDL::ChainFkSolverPos_recursive fk2(kdl_chain);
+    KDL::ChainIkSolverVel_pinv vel2(kdl_chain);
+    KDL::ChainIkSolverPos_NR_JL nr2(kdl_chain, lower, upper, fk2, vel2, 100, 1e-5);
+    const SqpIk sqp(chain);
+    intent::planner::Random rng_kdl(13), rng_sqp(14);
+    int sqp_wins = 0;
+    const SeededSolve kdl_rr = kdl(nr2);
+    Result r = run(
+        "trac_ik_style", arm, chain, targets, [&](const Eigen::Isometry3d& t, Eigen::VectorXd& q) {
+          const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                                   std::chrono::duration<double>(g_budget_s));
+          std::atomic<bool> done{false};
+          Eigen::VectorXd q_kdl(n), q_sqp(n);
+          bool ok_sqp = false;
+          std::thread other([&] {
+            const SeededSolve solve = [&](const Eigen::Isometry3d& target,
+                                          const Eigen::VectorXd& seed, Eigen::VectorXd& out) {
+              return sqp.solve(target, seed, out, deadline, &done);
+            };
+            ok_sqp = solveWithRestarts(chain, solve, t, q_sqp, rng_sqp, deadline, &done);
+            if (ok_sqp) done = true;
+          });
+          const bool ok_kdl = solveWithRestarts(chain, kdl_rr, t, q_kdl, rng_kdl, deadline, &done);
+          if (ok_kdl) done = true;
+          other.join();
+          // First answer wins; when both finished, the KDL answer is taken.
+          if (!ok_kdl && ok_sqp) ++sqp_wins;
+          q = (!ok_kdl && ok_sqp) ? q_sqp : q_kdl;
+          return ok_kdl || ok_sqp;
+        });
+    r.extra = std::string(extra) + ",\"sqp_answers\":" + std::to_string(sqp_wins);
+    print(r);
+  }
+}
+
+// Our DLS, one attempt per seed, restarted under the same budget as the KDL solvers.
+void runDls(const std::string& arm, const KinematicChain& chain,
+            const std::vector<Eigen::Isometry3d>& targets) {
+  intent::planner::DlsIkOptions options;
+  options.max_attempts = 1;
+  const intent::planner::DlsIk dls(chain, options);
+  Result r = run("intent_dls_rr", arm, chain, targets,
+                 restarted(
+                     chain,
+                     [&](const Eigen::Isometry3d& t, const Eigen::VectorXd& seed,
+                         Eigen::VectorXd& q) { return dls.solve(t, seed, q).ok(); },
+                     10));
+  char extra[96];
+  std::snprintf(extra, sizeof extra, ",\"budget_ms\":%.1f,\"restarts\":true", 1e3 * g_budget_s);
+  r.extra = extra;
+  print(r);
 }
 
 // The 6R closed form (all solutions timed), DLS and KDL on one PUMA-like chain.
@@ -231,10 +429,7 @@ bool benchSixR(const std::string& arm, const KinematicChain& chain, int poses, s
       static_cast<double>(total_solutions) / std::max(1, poses), worst_all);
   closed.extra = extra;
   print(closed);
-  const DlsIk dls(chain);
-  print(run("intent_dls", arm, chain, targets, [&](const Eigen::Isometry3d& t, Eigen::VectorXd& q) {
-    return dls.solve(t, Eigen::VectorXd(middle), q).ok();
-  }));
+  runDls(arm, chain, targets);
   runKdl(arm, chain, targets, nr_jl);
   return true;
 }
@@ -250,10 +445,13 @@ int main(int argc, char** argv) {
       poses = std::atoi(argv[++i]);
     } else if (!std::strcmp(argv[i], "--seed") && i + 1 < argc) {
       seed = std::strtoull(argv[++i], nullptr, 10);
+    } else if (!std::strcmp(argv[i], "--budget-ms") && i + 1 < argc) {
+      g_budget_s = 1e-3 * std::atof(argv[++i]);
     } else if (!std::strcmp(argv[i], "--skip-nr-jl")) {
       nr_jl = false;
     } else {
-      std::fprintf(stderr, "usage: bench_ik [--poses N] [--seed S] [--skip-nr-jl]\n");
+      std::fprintf(stderr,
+                   "usage: bench_ik [--poses N] [--seed S] [--budget-ms MS] [--skip-nr-jl]\n");
       return 2;
     }
   }
@@ -277,12 +475,7 @@ int main(int argc, char** argv) {
                        });
     human.extra = ",\"used_final_adjustment\":" + std::to_string(refined);
     print(human);
-    const DlsIk dls(chain);
-    const Eigen::VectorXd middle = 0.5 * (chain.lowerLimits() + chain.upperLimits());
-    print(run("intent_dls", "human_arm_7dof", chain, targets,
-              [&](const Eigen::Isometry3d& t, Eigen::VectorXd& q) {
-                return dls.solve(t, middle, q).ok();
-              }));
+    runDls("human_arm_7dof", chain, targets);
     runKdl("human_arm_7dof", chain, targets, nr_jl);
   }
 
