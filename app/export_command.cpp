@@ -1,0 +1,275 @@
+#include "app/export_command.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+#include "app/diagnostic.hpp"
+#include "app/did_you_mean.hpp"
+#include "app/loaded_shot.hpp"
+#include "app/plan_command.hpp"
+#include "app/plan_json.hpp"
+#include "app/planning_world.hpp"
+#include "app/shot_scene.hpp"
+#include "app/task_script.hpp"
+#include "engine/export/bvh_writer.hpp"
+#include "engine/export/gltf_writer.hpp"
+#include "planner/motion/timed_plan.hpp"
+
+namespace intent::app {
+
+namespace fs = std::filesystem;
+
+const char* const kExportHelp =
+    "usage: intent export TASK.yaml -o FILE.glb|FILE.gltf|FILE.bvh [--plan plan.json]\n"
+    "                    [--keys baked|sparse] [--seed N] [--time-limit SECONDS] [-q] [-v]\n"
+    "\n"
+    "Plans TASK.yaml (or reads --plan), times the motion at the script's fps and writes\n"
+    "the whole shot as glTF 2.0 (.glb binary, .gltf JSON) with one animation, or the\n"
+    "human skeleton's motion as BVH. The file appears atomically; nothing is written on\n"
+    "invalid input (exit 2) or when the task has no solution (exit 1). See docs/export.md.\n"
+    "\n"
+    "  -o, --output FILE   .glb, .gltf or .bvh\n"
+    "  --plan FILE         a plan.json from 'intent plan' instead of planning\n"
+    "  --keys MODE         baked (every frame, default) or sparse (fewest LINEAR keys within\n"
+    "                      0.5 mm and 0.1 degree of the motion)\n"
+    "  --seed N            planning seed (default 1)\n"
+    "  --time-limit S      planning time limit in seconds (default 60)\n";
+
+namespace {
+
+[[noreturn]] void usageError(const std::string& message) {
+  throw InputError({}, message);
+}
+
+struct ExportRequest {
+  fs::path script, output, plan;
+  engine::KeyMode keys = engine::KeyMode::kBaked;
+  std::uint64_t seed = 1;
+  double time_limit_s = 60;
+  bool help = false;
+};
+
+ExportRequest parseExportArguments(const std::vector<std::string>& args) {
+  ExportRequest request;
+  const std::vector<std::string> options = {"--output",     "--plan", "--keys",  "--seed",
+                                            "--time-limit", "--help", "--quiet", "--verbose"};
+  std::map<std::string, bool> seen;
+  bool have_script = false;
+  for (size_t i = 0; i < args.size(); ++i) {
+    std::string arg = args[i], value;
+    if (arg == "-h" || arg == "--help") {
+      request.help = true;
+      continue;
+    }
+    if (arg == "-q" || arg == "--quiet" || arg == "-v" || arg == "--verbose") continue;
+    if (arg.size() > 1 && arg[0] == '-') {
+      bool inline_value = false;
+      if (const size_t eq = arg.find('='); eq != std::string::npos && arg.rfind("--", 0) == 0) {
+        value = arg.substr(eq + 1);
+        arg = arg.substr(0, eq);
+        inline_value = true;
+      }
+      if (arg == "-o") arg = "--output";
+      if (arg != "--output" && arg != "--plan" && arg != "--keys" && arg != "--seed" &&
+          arg != "--time-limit")
+        usageError("unknown option '" + arg + "' for 'intent export'" + didYouMean(arg, options) +
+                   "; see 'intent export --help'");
+      if (!inline_value) {
+        if (i + 1 >= args.size()) usageError("option '" + arg + "' needs a value");
+        value = args[++i];
+      }
+      if (seen[arg]) usageError("option '" + arg + "' is given twice");
+      seen[arg] = true;
+      if (arg == "--output") {
+        request.output = value;
+      } else if (arg == "--plan") {
+        request.plan = value;
+      } else if (arg == "--keys") {
+        if (value != "baked" && value != "sparse")
+          usageError("--keys '" + value + "' must be baked or sparse");
+        request.keys = value == "baked" ? engine::KeyMode::kBaked : engine::KeyMode::kSparse;
+      } else if (arg == "--seed") {
+        const auto [end, ec] =
+            std::from_chars(value.data(), value.data() + value.size(), request.seed);
+        if (value.empty() || ec != std::errc() || end != value.data() + value.size())
+          usageError("--seed '" + value + "' must be a whole number from 0 to 2^64-1");
+      } else {
+        char* end = nullptr;
+        const double limit = std::strtod(value.c_str(), &end);
+        if (value.empty() || end != value.c_str() + value.size() || !std::isfinite(limit) ||
+            limit <= 0 || limit > 86400)
+          usageError("--time-limit '" + value +
+                     "' must be a number of seconds above 0 and at most 86400");
+        request.time_limit_s = limit;
+      }
+      continue;
+    }
+    if (have_script) usageError("'intent export' takes one task script, got '" + arg + "' as well");
+    request.script = arg;
+    have_script = true;
+  }
+  if (request.help) return request;
+  if (!have_script) usageError("'intent export' needs a task script; see 'intent export --help'");
+  if (request.output.empty())
+    usageError("'intent export' needs an output file: -o FILE.glb, FILE.gltf or FILE.bvh");
+  std::string extension = request.output.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
+  if (extension != ".glb" && extension != ".gltf" && extension != ".bvh")
+    usageError("output '" + request.output.string() +
+               "' must end in .glb (binary glTF), .gltf (JSON glTF) or .bvh (skeleton motion)");
+  std::error_code ec;
+  if (fs::is_directory(request.output, ec))
+    usageError("output '" + request.output.string() + "' is a folder; give a file name");
+  const fs::path folder = fs::absolute(request.output, ec).parent_path();
+  if (!fs::is_directory(folder, ec))
+    usageError("output '" + request.output.string() + "': the folder '" + folder.string() +
+               "' does not exist");
+  if (!request.plan.empty() && !fs::is_regular_file(request.plan, ec))
+    usageError("--plan '" + request.plan.string() + "' is not a file");
+  return request;
+}
+
+Eigen::Affine3f toFloat(const Eigen::Isometry3d& pose) {
+  return Eigen::Affine3f(pose.matrix().cast<float>());
+}
+
+engine::TransformSample sampleOf(const Eigen::Isometry3d& pose) {
+  engine::TransformSample s;
+  s.translation = pose.translation().cast<float>();
+  s.rotation = Eigen::Quaternionf(pose.linear().cast<float>()).normalized();
+  return s;
+}
+
+// The Motion as an Animation of the instances the planner moves directly: every object's
+// placement and every robot link's placement by forward kinematics. The human skeleton's
+// bones are bound by app::bind (issue 11's binding part, not in this version): until then
+// the human stays at its rest pose in the export.
+engine::Animation bindObjectsAndRobots(const planner::ManipulationPlan& plan,
+                                       const planner::Motion& motion, const ShotScene& scene) {
+  engine::Animation animation;
+  animation.fps = motion.fps;
+  animation.frame_count = motion.frameCount();
+  for (size_t o = 0; o < plan.objects.size(); ++o) {
+    const int instance = scene.find(plan.objects[o]);
+    if (instance < 0) continue;
+    engine::AnimationTrack track{instance, -1, {}};
+    for (const planner::PlanWaypoint& w : motion.samples)
+      track.samples.push_back(sampleOf(w.world_from_object[o]));
+    animation.tracks.push_back(std::move(track));
+  }
+  for (const RobotInstances& robot : scene.robots) {
+    int mechanism = -1;
+    for (size_t m = 0; m < plan.mechanisms.size(); ++m)
+      if (plan.mechanisms[m].name == robot.actor) mechanism = static_cast<int>(m);
+    if (mechanism < 0) continue;
+    std::vector<engine::AnimationTrack> tracks;
+    for (const RobotInstances::Visual& visual : robot.visuals)
+      tracks.push_back({visual.instance, -1, {}});
+    std::vector<Eigen::Isometry3d> world_from_link;
+    for (const planner::PlanWaypoint& w : motion.samples) {
+      const Eigen::VectorXd& q = w.mechanism_q[static_cast<size_t>(mechanism)];
+      if (q.size() != robot.tree.dof()) return animation;
+      robot.tree.forwardKinematics(q, world_from_link, robot.world_from_base);
+      for (size_t v = 0; v < robot.visuals.size(); ++v)
+        tracks[v].samples.push_back(
+            sampleOf(world_from_link[static_cast<size_t>(robot.visuals[v].link)] *
+                     robot.visuals[v].link_from_visual));
+    }
+    for (auto& t : tracks) animation.tracks.push_back(std::move(t));
+  }
+  for (const planner::TimedEvent& timed : motion.events) {
+    engine::AnimationEvent event;
+    event.kind = timed.event.kind == planner::PlanEvent::Kind::kGrasp
+                     ? engine::AnimationEvent::Kind::kGrasp
+                     : engine::AnimationEvent::Kind::kRelease;
+    event.frame = std::min(timed.frame, std::max(1, animation.frame_count));
+    event.object_instance = scene.find(plan.objects.at(static_cast<size_t>(timed.event.object)));
+    const planner::PlanMechanism& mechanism =
+        plan.mechanisms.at(static_cast<size_t>(timed.event.arm.mechanism));
+    event.parent_instance = scene.find(mechanism.name);
+    event.effector = mechanism.arms.at(static_cast<size_t>(timed.event.arm.arm)).effector;
+    event.parent_from_object = toFloat(timed.event.effector_from_object);
+    if (event.object_instance >= 0) animation.events.push_back(event);
+  }
+  return animation;
+}
+
+}  // namespace
+
+ExitCode runExportCommand(const std::vector<std::string>& args, Console& console) {
+  const ExportRequest request = parseExportArguments(args);
+  if (request.help) {
+    console.result(kExportHelp);
+    return ExitCode::kSuccess;
+  }
+  // The plan: read back, or planned now. Every input error surfaces before anything is written.
+  console.detail("intent: compiling " + request.script.string());
+  planner::ManipulationPlan plan;
+  planner::ManipulationProblem problem;
+  Shot shot;
+  if (!request.plan.empty()) {
+    shot = compileTaskScript(request.script);
+    const LoadedShot loaded = loadShot(shot);
+    problem = buildManipulationProblem(loaded);
+    plan = readPlanJson(request.plan).plan;
+  } else {
+    PlannedShot planned =
+        planShot(request.script, request.seed, request.time_limit_s,
+                 [&](const std::string& stage) { console.detail("intent: " + stage); });
+    shot = planned.loaded.shot;
+    problem = std::move(planned.problem);
+    plan = std::move(planned.plan);
+  }
+  if (!plan.status.ok()) {
+    console.error(request.script.string() + ": error: no solution: " + plan.status.message);
+    return exitCodeFor(plan.status.code);
+  }
+  const ShotScene scene = loadShotScene(shot);
+  planner::TimingSettings timing;
+  timing.fps = shot.fps;
+  const planner::Motion motion = planner::timePlan(plan, problem, timing);
+  const engine::Animation animation = bindObjectsAndRobots(plan, motion, scene);
+  console.detail("intent: " + std::to_string(motion.frameCount()) + " frames at " +
+                 std::to_string(static_cast<int>(shot.fps)) +
+                 " fps; the human skeleton is not yet bound "
+                 "(app::bind), it stays at rest");
+
+  std::string extension = request.output.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
+  if (extension == ".bvh") {
+    int human = -1;
+    for (size_t i = 0; i < scene.instances.size(); ++i)
+      if (human < 0 && !scene.models[i].skins.empty()) human = static_cast<int>(i);
+    if (human < 0)
+      usageError("'" + request.script.string() + "' has no skinned actor to write as BVH");
+    engine::writeBvh(request.output, scene.models, scene.instances, human, animation);
+    console.result("intent: wrote " + request.output.string() + " (" +
+                   std::to_string(animation.frame_count) + " frames of " +
+                   scene.instances[static_cast<size_t>(human)].name + ")");
+    return ExitCode::kSuccess;
+  }
+  engine::GltfExportSettings settings;
+  settings.keys = request.keys;
+  settings.scene_name = shot.name;
+  if (shot.camera) {
+    engine::Camera camera;
+    camera.position = shot.camera->position.cast<float>();
+    camera.look_at = shot.camera->look_at.cast<float>();
+    camera.vertical_fov_rad = static_cast<float>(shot.camera->vertical_fov_rad);
+    settings.camera = camera;
+  }
+  const engine::GltfExportReport report =
+      engine::writeGltf(request.output, scene.models, scene.instances, animation, settings);
+  console.result("intent: wrote " + request.output.string() + " (" + std::to_string(report.bytes) +
+                 " bytes, " + std::to_string(animation.frame_count) + " frames, " +
+                 std::to_string(report.written_keys) + " keys of " +
+                 std::to_string(report.baked_keys) + " baked)");
+  return ExitCode::kSuccess;
+}
+
+}  // namespace intent::app
