@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "app/diagnostic.hpp"
+#include "planner/manipulation/grasp.hpp"
 
 namespace intent::app {
 
@@ -34,7 +35,13 @@ struct ActorSpec {
   std::vector<std::string> arms;  // "left", "right" for humans
   std::string rest = "arms_out";  // named non-obstructive configuration
   SourceLocation where;
-  std::vector<double> rest_joints_rad;            // explicit rest posture; empty = `rest`
+  // Explicit rest posture; empty = `rest`. Robots: one value per movable URDF joint in file
+  // order (revolute [rad], prismatic [m]). Humans: the rig's 7 arm DOFs (upper arm, lower
+  // arm, hand, in the rig's DOF order) per arm of `arms`, in that order [rad].
+  std::vector<double> rest_joints_rad;
+  // Robots: the joint values of the named `rest` configuration (<urdf>.limits.yaml
+  // named_configurations), by joint name; joints it does not name, and `home`, are 0.
+  std::map<std::string, double> rest_named_joints;
   std::string seat_prop;                          // the prop it sits on; empty if none
   std::map<std::string, std::string> bone_names;  // humanoid (VRM) name -> asset bone
 };
@@ -44,6 +51,10 @@ struct ObjectSpec {
   std::string name;
   std::filesystem::path asset;
   std::filesystem::path grasps;  // grasp-set YAML (docs/grasp-sets.md)
+  // The grasp set read from `grasps` and validated against the scene's arms (empty when the
+  // object has none): later stages use it and never re-read the file.
+  planner::GraspSet grasp_set;
+  std::vector<int> usable_grasps;  // ids of the grasps every effector of which has an arm here
   Eigen::Isometry3d world_from_object = Eigen::Isometry3d::Identity();
   std::string support;  // prop it rests on; empty if posed freely
   SourceLocation where;
@@ -94,6 +105,12 @@ struct TaskSpec {
   SourceLocation where;
 };
 
+// Something `intent check -v` reports that does not make the script invalid.
+struct ShotWarning {
+  SourceLocation where;  // the file and place it is about
+  std::string message;
+};
+
 // The whole compiled script.
 struct Shot {
   std::string name;              // output base name (frames: name.####.png)
@@ -104,7 +121,8 @@ struct Shot {
   std::vector<ActorSpec> actors;
   std::vector<ObjectSpec> objects;
   std::vector<SiteSpec> sites;
-  std::vector<TaskSpec> tasks;  // run in order
+  std::vector<TaskSpec> tasks;        // run in order
+  std::vector<ShotWarning> warnings;  // printed by `intent check -v`
 };
 
 }  // namespace intent::app

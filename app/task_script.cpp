@@ -8,6 +8,7 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <sstream>
@@ -15,7 +16,10 @@
 
 #include "app/asset_check.hpp"
 #include "app/did_you_mean.hpp"
+#include "app/grasp_set_reader.hpp"
+#include "app/rig_file.hpp"
 #include "app/urdf.hpp"
+#include "app/yaml_document.hpp"
 
 namespace intent::app {
 
@@ -186,10 +190,6 @@ struct Token {
 
 class Compiler;
 
-std::string explainSyntaxError(const YAML::Exception& e, std::string_view text,
-                               SourceLocation& where);
-SourceLocation syntaxLocation(const YAML::Exception& e, const std::string& file);
-
 // The keys of one YAML map, checked against the keys allowed there (unknown keys and
 // duplicates are errors). Values are looked up by key without touching yaml-cpp's lookup.
 class Fields {
@@ -255,7 +255,9 @@ class Compiler {
   Eigen::Matrix3d readRotation(const Fields& fields) const;
   Eigen::Isometry3d readPlacement(const Fields& fields, const std::string& position_key) const;
   fs::path readFile(const YAML::Node& node, const std::string& what, AssetKind kind) const;
-  fs::path readGraspFile(const YAML::Node& node, const std::string& what) const;
+  fs::path readGraspFile(const YAML::Node& node, const std::string& what, ObjectSpec& object);
+  GraspEffectorCatalogue effectorCatalogue() const;
+  void compileRest(const Fields& f, const Entry& entry, ActorSpec& actor);
 
   // --- scene --------------------------------------------------------------------------------
   std::vector<Entry> readCollection(const YAML::Node& node, const std::string& key) const;
@@ -282,6 +284,8 @@ class Compiler {
   std::map<std::string, NameInfo> names_;
   std::map<std::string, std::vector<std::string>> urdf_links_;      // robot -> its link names
   std::map<std::string, std::vector<std::string>> skeleton_nodes_;  // human -> skeleton nodes
+  std::map<std::string, UrdfRobot> robots_;                         // robot -> its URDF
+  std::map<std::string, RigFile> rigs_;  // human -> the rig file its asset ships, if any
 };
 
 Fields::Fields(const Compiler& compiler, const YAML::Node& map, const std::string& what,
@@ -445,7 +449,8 @@ fs::path Compiler::readFile(const YAML::Node& node, const std::string& what, Ass
   return fs::absolute(shown).lexically_normal();
 }
 
-fs::path Compiler::readGraspFile(const YAML::Node& node, const std::string& what) const {
+fs::path Compiler::readGraspFile(const YAML::Node& node, const std::string& what,
+                                 ObjectSpec& object) {
   const std::string spelt = readString(node, what);
   if (trim(spelt).empty()) fail(node, what + " is empty");
   const fs::path shown = (folder_ / spelt).lexically_normal();
@@ -457,19 +462,12 @@ fs::path Compiler::readGraspFile(const YAML::Node& node, const std::string& what
   text << in.rdbuf();
   if (!in) fail(node, what + " '" + shown.string() + "' cannot be read");
   if (trim(text.str()).empty()) fail(node, what + " '" + shown.string() + "' is empty");
-  // The grasp set is YAML too: report its syntax errors in its own FILE:LINE:COL.
-  try {
-    const YAML::Node root = YAML::Load(text.str());
-    // The schema is docs/grasp-sets.md; the planner reads the grasps themselves.
-    const YAML::Node grasps = root.IsMap() ? root["grasps"] : YAML::Node();
-    if (!grasps.IsDefined() || !grasps.IsSequence() || grasps.size() == 0)
-      throw InputError({shown.string(), 1, 1},
-                       "a grasp set needs a non-empty 'grasps' list (docs/grasp-sets.md)");
-  } catch (const YAML::Exception& e) {
-    SourceLocation where = syntaxLocation(e, shown.string());
-    const std::string message = explainSyntaxError(e, text.str(), where);
-    throw InputError(where, message);
-  }
+  // The grasp set's own errors (syntax, schema, fit to this scene's arms) point into it.
+  GraspSetReading reading = parseGraspSet(text.str(), shown.string(), effectorCatalogue());
+  object.grasp_set = std::move(reading.set);
+  object.usable_grasps = std::move(reading.usable);
+  for (GraspSetWarning& w : reading.warnings)
+    shot_.warnings.push_back({std::move(w.where), "object '" + object.name + "': " + w.message});
   return fs::absolute(shown).lexically_normal();
 }
 
@@ -557,6 +555,10 @@ void Compiler::compileActor(const Entry& entry) {
   if (human) {
     actor.asset = readFile(f.get("asset"), "asset of " + what, AssetKind::kModel);
     skeleton_nodes_[entry.name] = modelSkeletonNodeNames(actor.asset);
+    // A rig file beside the asset states its DOFs, limits and hand postures; its errors
+    // point into it.
+    const fs::path shown = (folder_ / f.get("asset").Scalar()).lexically_normal();
+    if (const auto rig = rigFileFor(shown)) rigs_[entry.name] = readRigFile(*rig);
   } else {
     actor.urdf = readFile(f.get("urdf"), "urdf of " + what, AssetKind::kUrdf);
     // The URDF reader the planner's robot comes from (app/urdf.hpp) must accept it too; its
@@ -564,6 +566,7 @@ void Compiler::compileActor(const Entry& entry) {
     const UrdfRobot robot =
         parseUrdfFile((folder_ / f.get("urdf").Scalar()).lexically_normal().string());
     for (const UrdfLink& link : robot.links) urdf_links_[entry.name].push_back(link.name);
+    robots_[entry.name] = robot;
   }
   actor.world_from_base = readPlacement(f, "position");
 
@@ -596,18 +599,7 @@ void Compiler::compileActor(const Entry& entry) {
     }
   }
 
-  actor.rest = human ? "arms_out" : "home";
-  if (f.has("rest")) {
-    const YAML::Node rest = f.get("rest");
-    if (rest.IsSequence()) {
-      if (rest.size() == 0) fail(rest, "rest of " + what + " is an empty list of joint angles");
-      for (const auto& angle : rest)
-        actor.rest_joints_rad.push_back(readAngle(angle, "rest joint angle of " + what));
-      actor.rest.clear();
-    } else {
-      actor.rest = readName(rest, "rest of " + what);
-    }
-  }
+  compileRest(f, entry, actor);
 
   if (f.has("bones")) {
     if (!human) fail(f.keyNode("bones"), what + " is a robot: its links are named by its URDF");
@@ -631,6 +623,168 @@ void Compiler::compileActor(const Entry& entry) {
   shot_.actors.push_back(std::move(actor));
 }
 
+// The movable joints of a robot, in file order (= the planner's variables).
+std::vector<const UrdfJoint*> movableJoints(const UrdfRobot& robot) {
+  std::vector<const UrdfJoint*> joints;
+  for (const UrdfJoint& j : robot.joints)
+    if (j.type != planner::JointType::kFixed) joints.push_back(&j);
+  return joints;
+}
+
+// The named rest postures of a human (the asset's rest pose "arms_out", upper arms out to the
+// sides; "arms_down", hanging). Matches app/human_model.hpp humanRestNames().
+const std::vector<std::string>& humanRestNames() {
+  static const std::vector<std::string> names = {"arms_out", "arms_down"};
+  return names;
+}
+
+// Joint values written by a generator with 6 decimals (URDF limits, named configurations) are
+// within 5e-7 of the exact value: limits are compared with this slack [rad or m].
+constexpr double kJointLimitSlack = 1e-6;
+
+std::string formatNumber(double value);
+
+GraspEffectorCatalogue Compiler::effectorCatalogue() const {
+  GraspEffectorCatalogue catalogue;
+  for (const ActorSpec& actor : shot_.actors) {
+    if (actor.urdf.empty()) {
+      const auto rig = rigs_.find(actor.name);
+      for (const std::string& side : actor.arms)
+        catalogue.arms[side + "_hand"].push_back(
+            humanHandArm(actor.name, side, rig == rigs_.end() ? nullptr : &rig->second));
+    } else {
+      catalogue.arms["gripper"].push_back(robotGripperArm(actor.name, robots_.at(actor.name)));
+    }
+  }
+  return catalogue;
+}
+
+void Compiler::compileRest(const Fields& f, const Entry& entry, ActorSpec& actor) {
+  const std::string what = "actor '" + entry.name + "'";
+  const bool human = actor.urdf.empty();
+  // Robots: `home` (every joint 0) and the named configurations of <urdf>.limits.yaml.
+  std::vector<std::string> names = human ? humanRestNames() : std::vector<std::string>{"home"};
+  std::map<std::string, std::map<std::string, double>> configurations;
+  const UrdfRobot* robot = human ? nullptr : &robots_.at(entry.name);
+  if (robot) {
+    fs::path limits = (folder_ / f.get("urdf").Scalar()).lexically_normal();
+    limits.replace_extension(".limits.yaml");
+    std::error_code ec;
+    if (fs::is_regular_file(limits, ec)) {
+      const YamlDocument doc = YamlDocument::load(limits.string());
+      const YAML::Node named =
+          doc.root().IsMap() ? doc.root()["named_configurations"] : YAML::Node();
+      if (named.IsDefined() && !named.IsMap())
+        doc.fail(named, "named_configurations must map names to {joint: value}");
+      const auto movable = movableJoints(*robot);
+      std::vector<std::string> joint_names;
+      for (const UrdfJoint* j : movable) joint_names.push_back(j->name);
+      if (named.IsDefined())
+        for (auto it = named.begin(); it != named.end(); ++it) {
+          const std::string name = doc.readString(it->first, "configuration name");
+          if (!it->second.IsMap())
+            doc.fail(it->second, "configuration '" + name + "' must map joint names to values");
+          auto& values = configurations[name];
+          for (auto v = it->second.begin(); v != it->second.end(); ++v) {
+            const std::string joint = doc.readString(v->first, "joint name");
+            const auto at = std::find(joint_names.begin(), joint_names.end(), joint);
+            if (at == joint_names.end())
+              doc.fail(v->first, "configuration '" + name + "' names joint '" + joint +
+                                     "', which is not a movable joint of " +
+                                     actor.urdf.filename().string() +
+                                     didYouMean(joint, joint_names));
+            const UrdfJoint& j = *movable[at - joint_names.begin()];
+            const double value = doc.readNumber(v->second, joint + " of '" + name + "'");
+            if (value < j.lower - kJointLimitSlack || value > j.upper + kJointLimitSlack)
+              doc.fail(v->second, joint + " of '" + name + "' is " + formatNumber(value) +
+                                      ", outside its limits [" + formatNumber(j.lower) + ", " +
+                                      formatNumber(j.upper) + "]");
+            values[joint] = value;
+          }
+          if (name != "home") names.push_back(name);
+        }
+    }
+  }
+  actor.rest = human ? "arms_out" : "home";
+  if (f.has("rest")) {
+    const YAML::Node rest = f.get("rest");
+    if (rest.IsSequence()) {
+      if (rest.size() == 0) fail(rest, "rest of " + what + " is an empty list of joint values");
+      actor.rest.clear();
+      if (robot) {
+        const auto movable = movableJoints(*robot);
+        std::string list;
+        for (const UrdfJoint* j : movable) list += (list.empty() ? "" : ", ") + j->name;
+        if (rest.size() != movable.size())
+          fail(rest, "rest of " + what + " gives " + std::to_string(rest.size()) +
+                         " joint values, but its robot (" + actor.urdf.filename().string() +
+                         ") has " + std::to_string(movable.size()) + " movable joint" +
+                         (movable.size() == 1 ? "" : "s") + (list.empty() ? "" : ": " + list));
+        for (size_t i = 0; i < movable.size(); ++i) {
+          const UrdfJoint& j = *movable[i];
+          const bool prismatic = j.type == planner::JointType::kPrismatic;
+          const double value =
+              prismatic ? readLength(rest[i], "rest value of prismatic joint '" + j.name + "'")
+                        : readAngle(rest[i], "rest angle of joint '" + j.name + "'");
+          if (value < j.lower - kJointLimitSlack || value > j.upper + kJointLimitSlack)
+            fail(rest[i],
+                 "rest value of joint '" + j.name + "' is " +
+                     (prismatic ? formatNumber(value) + " m"
+                                : formatNumber(value / kDegree) + " deg") +
+                     ", outside its limits [" +
+                     (prismatic ? formatNumber(j.lower) + ", " + formatNumber(j.upper) + "] m"
+                                : formatNumber(j.lower / kDegree) + ", " +
+                                      formatNumber(j.upper / kDegree) + "] deg"));
+          actor.rest_joints_rad.push_back(value);
+        }
+      } else {
+        // Humans: the 7 arm DOFs of the rig (shoulder 3, elbow 2, wrist 2) per listed arm.
+        const auto rig = rigs_.find(entry.name);
+        std::vector<const RigDof*> dofs;
+        size_t per_arm = 7;
+        if (rig != rigs_.end()) {
+          for (const std::string& side : actor.arms) {
+            const auto arm = rig->second.armDofs(side);
+            per_arm = arm.size();
+            dofs.insert(dofs.end(), arm.begin(), arm.end());
+          }
+        }
+        const size_t expected = rig != rigs_.end() ? dofs.size() : per_arm * actor.arms.size();
+        if (rest.size() != expected)
+          fail(rest, "rest of " + what + " gives " + std::to_string(rest.size()) +
+                         " joint angles, but its " + std::to_string(actor.arms.size()) +
+                         (actor.arms.size() == 1 ? " arm has " : " arms have ") +
+                         std::to_string(expected) +
+                         " (per arm: shoulder flexion, abduction, rotation, elbow flexion, "
+                         "supination, wrist flexion, radial deviation)");
+        for (size_t i = 0; i < expected; ++i) {
+          const double value = readAngle(rest[i], "rest joint angle of " + what);
+          if (!dofs.empty() && (value < dofs[i]->min_rad - kJointLimitSlack ||
+                                value > dofs[i]->max_rad + kJointLimitSlack))
+            fail(rest[i], "rest angle " + std::to_string(i + 1) + " of " + what + " (" +
+                              dofs[i]->name + ") is " + formatNumber(value / kDegree) +
+                              " deg, outside the rig's limits [" +
+                              formatNumber(dofs[i]->min_rad / kDegree) + ", " +
+                              formatNumber(dofs[i]->max_rad / kDegree) + "] deg");
+          actor.rest_joints_rad.push_back(value);
+        }
+      }
+    } else {
+      const std::string name = readString(rest, "rest of " + what);
+      if (std::find(names.begin(), names.end(), name) == names.end()) {
+        std::string list;
+        for (const auto& n : names) list += (list.empty() ? "'" : ", '") + n + "'";
+        fail(rest, "unknown rest configuration '" + name + "' for " + what +
+                       didYouMean(name, names) + "; " + (human ? "a human" : "this robot") +
+                       " has " + list + ", or give the joint values as a list");
+      }
+      actor.rest = name;
+    }
+  }
+  if (robot && configurations.count(actor.rest))
+    actor.rest_named_joints = configurations.at(actor.rest);
+}
+
 void Compiler::compileObject(const Entry& entry) {
   const std::string what = "object '" + entry.name + "'";
   const Fields f(*this, entry.body, what,
@@ -640,7 +794,7 @@ void Compiler::compileObject(const Entry& entry) {
   object.name = entry.name;
   object.where = locate(entry.body);
   object.asset = readFile(f.require("asset"), "asset of " + what, AssetKind::kModel);
-  if (f.has("grasps")) object.grasps = readGraspFile(f.get("grasps"), "grasps of " + what);
+  if (f.has("grasps")) object.grasps = readGraspFile(f.get("grasps"), "grasps of " + what, object);
 
   if (f.has("on")) {
     for (const char* key : {"position", "rpy", "yaw"})
@@ -1122,46 +1276,6 @@ void Compiler::compileTask(const YAML::Node& node) {
   shot_.tasks.push_back(std::move(task));
 }
 
-// Rewords yaml-cpp's terse syntax messages where the common cause is known. A tab in the
-// indentation moves `where` onto the tab.
-std::string explainSyntaxError(const YAML::Exception& e, std::string_view text,
-                               SourceLocation& where) {
-  if (!e.mark.is_null()) {
-    size_t line_start = 0;
-    for (int line = 0; line < e.mark.line && line_start != std::string_view::npos; ++line) {
-      line_start = text.find('\n', line_start);
-      if (line_start != std::string_view::npos) ++line_start;
-    }
-    if (line_start != std::string_view::npos) {
-      const size_t end = text.find('\n', line_start);
-      const std::string_view line = text.substr(
-          line_start, end == std::string_view::npos ? text.size() - line_start : end - line_start);
-      const size_t tab = line.substr(0, line.find_first_not_of(" \t")).find('\t');
-      if (tab != std::string_view::npos) {
-        where.column = static_cast<int>(tab) + 1;
-        return "YAML syntax: a tab indents this line; YAML indents with spaces only";
-      }
-    }
-  }
-  static const std::pair<const char*, const char*> kPlainer[] = {
-      {"end of map flow not found", "a '{' is not closed by a '}' before this point"},
-      {"end of sequence flow not found", "a '[' is not closed by a ']' before this point"},
-      {"end of map not found", "this line's indentation does not match the keys above it"},
-      {"end of sequence not found", "this line's indentation does not match the list above it"},
-      {"illegal map value",
-       "a ':' here starts a value where none can be (quote text that contains ': ')"},
-  };
-  for (const auto& [terse, plain] : kPlainer)
-    if (e.msg == terse) return std::string("YAML syntax: ") + plain;
-  return "YAML syntax: " + e.msg;
-}
-
-// The location of a yaml-cpp exception in `file`, 1-based (1:1 when yaml-cpp gives none).
-SourceLocation syntaxLocation(const YAML::Exception& e, const std::string& file) {
-  if (e.mark.is_null()) return {file, 1, 1};
-  return {file, e.mark.line + 1, e.mark.column + 1};
-}
-
 // Records where a document's first event is, without building nodes.
 class FirstEventMark : public YAML::EventHandler {
  public:
@@ -1217,8 +1331,8 @@ Shot Compiler::compile(std::string_view text_view) {
     }
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    SourceLocation where = syntaxLocation(e, display_.string());
-    const std::string message = explainSyntaxError(e, text, where);
+    SourceLocation where = yamlSyntaxLocation(e, display_.string());
+    const std::string message = explainYamlSyntaxError(e, text, where);
     throw InputError(where, message);
   }
   if (root.IsNull())

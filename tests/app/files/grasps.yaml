@@ -1,4 +1,34 @@
-# A two-grasp set used by the tests (its format is documented in docs/grasp-sets.md).
+# A three-grasp set used by the tests, one per effector (schema: docs/grasp-sets.md). The hand
+# grasps give the 19 standard finger keys; the gripper's fingers are those of ../files/arm.urdf
+# (none).
+object: cup
+frame: object frame, Z up, metres
+counts: {total: 3, one_arm: 3, two_arm: 0, three_arm: 0}
 grasps:
-  - {name: side, arms: 1, position: [0, 0.05, 0.02], rpy: [0, 0, 90]}
-  - {name: top, arms: 1, position: [0, 0, 0.06], rpy: [180, 0, 0]}
+  - id: 0
+    class: one_arm
+    family: side
+    effectors:
+      - effector: left_hand
+        position: [0, 0.05, 0.02]
+        orientation_wxyz: [0.707106781, 0, 0, 0.707106781]
+        posture: palm
+        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+  - id: 1
+    class: one_arm
+    family: side
+    effectors:
+      - effector: right_hand
+        position: [0, -0.05, 0.02]
+        orientation_wxyz: [0.707106781, 0, 0, -0.707106781]
+        posture: palm
+        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+  - id: 2
+    class: one_arm
+    family: top
+    effectors:
+      - effector: gripper
+        position: [0, 0, 0.06]
+        orientation_wxyz: [0, 1, 0, 0]
+        posture: closed
+        fingers: {}

@@ -6,7 +6,7 @@ props:
   shelf: {asset: ../files/box.glb, position: [0, 0.8, 0], rpy: [0, 0, 180 deg]}
 actors:
   human: {asset: ../files/box.glb, seat: {swivel: yes, prop: shelf}, arms: [right]}
-  robot: {urdf: ../files/arm.urdf, position: [0.9, 0.4, 0.72], rest: [0, 45, -30 deg]}
+  robot: {urdf: ../files/arm3.urdf, position: [0.9, 0.4, 0.72], rest: [45, -30 deg, 10 cm]}
 objects:
   cup: {asset: ../files/tri.obj, grasps: ../files/grasps.yaml, on: {surface: table, at: [10 cm, -50 mm]}}
   book: {asset: ../files/box.glb, grasps: ../files/grasps.yaml, position: [0.2, 0.3, 0.9], rpy: [90, 0, 0]}
