@@ -27,6 +27,8 @@ for f in bin/intent share/intent/shaders share/intent/assets/tasks/demo.yaml \
   [ -e "$scratch/prefix/$f" ] || { echo "FAIL: install lacks $f"; exit 1; }
 done
 [ ! -e "$scratch/prefix/share/intent/assets/src" ] || { echo "FAIL: the asset generators were installed"; exit 1; }
+data=$(cd / && "$scratch/prefix/bin/intent" --version -v 2>&1 | sed -n 's/^data: //p')
+[ "$data" = "$scratch/prefix/share/intent" ] || { echo "FAIL: the installed intent reads data from '$data'"; exit 1; }
 render_demo "$scratch/prefix" "$scratch/frames-install"
 echo "install: ok"
 
@@ -36,10 +38,22 @@ deb=$(find "$scratch/package" -maxdepth 1 -name '*.deb' | head -n 1)
 [ -n "$deb" ] || { echo "FAIL: cpack made no .deb"; exit 1; }
 depends=$(dpkg-deb --field "$deb" Depends)
 echo "Depends: $depends"
-for dependency in libassimp5 libfcl0.7 libyaml-cpp0.7 libspng0 libgl1-mesa-dri libegl-mesa0 ffmpeg; do
-  case "$depends" in *"$dependency"*) ;; *) echo "FAIL: the package does not depend on $dependency"; exit 1;; esac
+# Every shared library the binary needs must come from a package the .deb depends on, and the
+# run-time pieces it loads or runs without linking them (Mesa's EGL and drivers, ffmpeg) too.
+required="libgl1-mesa-dri libegl-mesa0 ffmpeg"
+cache=$(ldconfig -p)
+for library in $(objdump -p "$build/intent" | awk '/NEEDED/ {print $2}'); do
+  path=$(awk -v lib="$library" '$1 == lib {print $NF}' <<<"$cache" | head -n 1)
+  [ -n "$path" ] || { echo "FAIL: $library (needed by intent) is not installed here"; exit 1; }
+  owner=$( (dpkg -S "$(readlink -f "$path")" 2>/dev/null || dpkg -S "$path" 2>/dev/null || true) | cut -d: -f1 | head -n 1)
+  [ -n "$owner" ] && required="$required $owner"
 done
-dpkg-deb --contents "$deb" | grep -q '\./usr/bin/intent$' || { echo "FAIL: no /usr/bin/intent in the package"; exit 1; }
+for dependency in $required; do
+  case " ${depends//,/ } " in *" $dependency "*) ;; *) echo "FAIL: the package does not depend on $dependency"; exit 1;; esac
+done
+echo "every needed library's package is a dependency: $required"
+dpkg-deb --contents "$deb" > "$scratch/contents.txt"
+grep -q '\./usr/bin/intent$' "$scratch/contents.txt" || { echo "FAIL: no /usr/bin/intent in the package"; exit 1; }
 dpkg-deb -x "$deb" "$scratch/root"
 render_demo "$scratch/root/usr" "$scratch/frames-deb"
 echo "package: ok ($(basename "$deb"))"
