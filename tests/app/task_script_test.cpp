@@ -108,11 +108,12 @@ TEST(TaskScript, ConvertsUnitsAndResolvesSurfacePlacement) {
   // The shelf's "180 deg" yaw turns x onto -x.
   EXPECT_TRUE((shot.props[1].world_from_prop.linear() * Eigen::Vector3d::UnitX())
                   .isApprox(-Eigen::Vector3d::UnitX(), 1e-12));
-  // Robot rest [0, 45, -30 deg] in radians.
+  // Robot rest [45, -30 deg, 10 cm]: two revolute joints in radians, the prismatic in metres.
   const ActorSpec& robot = shot.actors[1];
   ASSERT_EQ(robot.rest_joints_rad.size(), 3u);
-  EXPECT_NEAR(robot.rest_joints_rad[1], std::numbers::pi / 4, 1e-12);
-  EXPECT_NEAR(robot.rest_joints_rad[2], -std::numbers::pi / 6, 1e-12);
+  EXPECT_NEAR(robot.rest_joints_rad[0], std::numbers::pi / 4, 1e-12);
+  EXPECT_NEAR(robot.rest_joints_rad[1], -std::numbers::pi / 6, 1e-12);
+  EXPECT_NEAR(robot.rest_joints_rad[2], 0.10, 1e-12);
   EXPECT_EQ(shot.actors[0].seat_prop, "shelf");
   EXPECT_EQ(shot.actors[0].arms, std::vector<std::string>{"right"});
   EXPECT_EQ(shot.sites[2].bone, "tool");
@@ -165,6 +166,45 @@ TEST(TaskScript, DefaultsApplyWhenKeysAreLeftOut) {
   EXPECT_TRUE(shot.objects[0].support_xy_m.isZero());
   EXPECT_TRUE(
       shot.objects[0].world_from_object.translation().isApprox(Eigen::Vector3d(0.5, 0, 0.72)));
+}
+
+TEST(TaskScript, ObjectsCarryTheirParsedGraspSet) {
+  // kScene's only arm is a robot: of grasps.yaml's three grasps (left hand, right hand,
+  // gripper) only the gripper's is usable, and check -v is told about the other two.
+  const Shot shot = compileText(kScene);
+  const planner::GraspSet& set = shot.objects[0].grasp_set;
+  ASSERT_EQ(set.grasps.size(), 3u);
+  EXPECT_EQ(set.object, "cup");
+  EXPECT_EQ(set.grasps[2].effectors[0].effector, "gripper");
+  // orientation_wxyz [0, 1, 0, 0]: a half turn about x.
+  EXPECT_TRUE(set.grasps[2].effectors[0].object_from_effector.linear().isApprox(
+      Eigen::Vector3d(1, -1, -1).asDiagonal().toDenseMatrix()));
+  EXPECT_EQ(shot.objects[0].usable_grasps, std::vector<int>{2});
+  EXPECT_EQ(shot.warnings.size(), 2u);  // one per effector the scene lacks
+}
+
+TEST(TaskScript, RestNamesAConfigurationTheActorHas) {
+  const fs::path arm6 = fs::path(INTENT_TEST_DIR).parent_path() / "assets/robots/arm6/arm6.urdf";
+  const Shot shot =
+      compileText("actors:\n  - {name: robot, urdf: " + arm6.string() + ", rest: vertical}\n");
+  EXPECT_EQ(shot.actors[0].rest, "vertical");
+  // arm6.limits.yaml: vertical = joint1..joint6 all 0.
+  EXPECT_EQ(shot.actors[0].rest_named_joints.size(), 6u);
+  EXPECT_DOUBLE_EQ(shot.actors[0].rest_named_joints.at("joint3"), 0.0);
+  EXPECT_EQ(errorOf("actors:\n  - {name: robot, urdf: ../files/arm.urdf, rest: banana}\n"),
+            "2:50: unknown rest configuration 'banana' for actor 'robot'; this robot has "
+            "'home', or give the joint values as a list");
+  EXPECT_EQ(errorOf("actors:\n  - {name: robot, urdf: ../files/arm.urdf, rest: [1, 2]}\n"),
+            "2:50: rest of actor 'robot' gives 2 joint values, but its robot (arm.urdf) has 1 "
+            "movable joint: shoulder");
+  // arm.urdf's shoulder is limited to [-3, 3] rad = [-171.9, 171.9] deg.
+  EXPECT_EQ(compileText("actors:\n  - {name: robot, urdf: ../files/arm.urdf, rest: [171 deg]}\n")
+                .actors[0]
+                .rest_joints_rad.size(),
+            1u);
+  EXPECT_EQ(errorOf("actors:\n  - {name: robot, urdf: ../files/arm.urdf, rest: [172]}\n"),
+            "2:51: rest value of joint 'shoulder' is 172 deg, outside its limits [-171.887, "
+            "171.887] deg");
 }
 
 TEST(TaskScript, ArticlesAndQuotedSentencesAreAccepted) {
