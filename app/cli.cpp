@@ -10,6 +10,7 @@
 
 #include "app/diagnostic.hpp"
 #include "app/did_you_mean.hpp"
+#include "app/plan_command.hpp"
 #include "app/render_shot.hpp"
 #include "app/synthetic_animation.hpp"
 #include "app/task_script.hpp"
@@ -29,6 +30,7 @@ const char* const kMainHelp =
     "\n"
     "commands:\n"
     "  check   validate a task script completely (syntax, names, files, types, units)\n"
+    "  plan    plan the script's tasks and write plan.json\n"
     "  render  render the script's scene to PNG frames\n"
     "\n"
     "options for every command:\n"
@@ -368,17 +370,21 @@ ExitCode dispatch(const std::vector<std::string>& args, Console& console) {
   const std::vector<std::string> rest(args.begin() + static_cast<long>(command_at) + 1, args.end());
   if (command == "check") return runCheck(rest, console);
   if (command == "render") return runRender(rest, console);
+  if (command == "plan") return runPlanCommand(rest, console);
   if (command == "help") {
     const std::string topic = rest.empty() ? "" : rest[0];
-    console.result(topic == "check" ? kCheckHelp : topic == "render" ? kRenderHelp : kMainHelp);
+    console.result(topic == "check"    ? kCheckHelp
+                   : topic == "render" ? kRenderHelp
+                   : topic == "plan"   ? kPlanHelp
+                                       : kMainHelp);
     return ExitCode::kSuccess;
   }
-  if (command == "plan" || command == "export")
-    usageError("'intent " + command + "' is not in this version (it arrives with the " +
-               (command == "plan" ? "planner" : "exporter") + "); commands: check, render");
+  if (command == "export")
+    usageError("'intent export' is not in this version (it arrives with the exporter); "
+               "commands: check, plan, render");
   usageError("unknown command '" + command + "'" +
-             didYouMean(command, {"check", "render", "help"}) +
-             "; commands: check, render (see 'intent --help')");
+             didYouMean(command, {"check", "plan", "render", "help"}) +
+             "; commands: check, plan, render (see 'intent --help')");
 }
 
 }  // namespace

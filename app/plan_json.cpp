@@ -288,6 +288,8 @@ std::string planToJson(const ManipulationPlan& plan, const PlanJsonOptions& opti
   totals["regrasps"] = plan.stats.regrasps;
   totals["collision_checks"] = plan.stats.collision_checks;
   totals["ik_calls"] = plan.stats.ik_calls;
+  totals["layers"] = plan.stats.layers;
+  totals["transit_plans"] = plan.stats.transit_plans;
   if (options.planning_times)
     totals["planning_time_s"] = {{"object_path", plan.stats.object_path_s},
                                  {"layer_search", plan.stats.layer_search_s},
@@ -477,6 +479,10 @@ PlanJsonFile planFromJson(const std::string& text, const std::string& file) {
   plan.stats.collision_checks =
       r.integer(r.field(totals, "/totals", "collision_checks"), "/totals/collision_checks");
   plan.stats.ik_calls = r.integer(r.field(totals, "/totals", "ik_calls"), "/totals/ik_calls");
+  if (const Json* layers = r.optionalField(totals, "layers"))
+    plan.stats.layers = static_cast<int>(r.integer(*layers, "/totals/layers"));
+  if (const Json* transits = r.optionalField(totals, "transit_plans"))
+    plan.stats.transit_plans = r.integer(*transits, "/totals/transit_plans");
   if (const Json* times = r.optionalField(totals, "planning_time_s")) {
     out.options.planning_times = true;
     const std::string tw = "/totals/planning_time_s";

@@ -76,10 +76,10 @@ TEST(Cli, UsageErrorsExitTwoWithOneClearLine) {
   EXPECT_EQ(firstLine(result.err),
             "intent: error: unknown option '--frame' for 'intent render' (did you mean "
             "'--frames'?); see 'intent render --help'");
-  // plan and export arrive with the planner and the exporter: not offered, no stub.
-  result = runIntent({"plan", kSketch});
-  EXPECT_EQ(result.exit_code, 2);
-  EXPECT_NE(result.err.find("not in this version"), std::string::npos);
+  // plan is offered, with its own help.
+  result = runIntent({"plan", "--help"});
+  EXPECT_EQ(result.exit_code, 0);
+  EXPECT_NE(result.out.find("usage: intent plan TASK.yaml"), std::string::npos);
 }
 
 TEST(Cli, CheckSucceedsQuietlyOrVerbosely) {

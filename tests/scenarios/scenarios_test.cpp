@@ -1,0 +1,130 @@
+// Planning scenarios (issue 10): each shipped task is planned through the app API that
+// `intent plan` uses (compile, load once, build the world, planManipulation, time) and the
+// plan is re-checked by the independent validator (tests/validation). Infeasible variants must
+// fail with the stage named, within their time limit.
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+
+#include "app/plan_command.hpp"
+#include "app/plan_json.hpp"
+#include "tests/validation/plan_validator.hpp"
+
+namespace intent::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kTasks = fs::path(INTENT_SOURCE_DIR) / "assets" / "tasks";
+const fs::path kData = fs::path(INTENT_TEST_DIR) / "scenarios" / "data";
+constexpr double kTimeLimitS = 40.0;
+
+int countKind(const planner::ManipulationPlan& plan, planner::SegmentKind kind) {
+  int n = 0;
+  for (const planner::PlanSegment& s : plan.segments) n += s.kind == kind;
+  return n;
+}
+
+// Plans and validates; returns the plan for scenario-specific checks.
+PlannedShot planAndValidate(const fs::path& script, std::uint64_t seed = 1) {
+  PlannedShot planned = planShot(script, seed, kTimeLimitS);
+  EXPECT_TRUE(planned.plan.status.ok()) << planned.plan.status.message;
+  if (planned.plan.status.ok()) {
+    const validation::PlanValidator validator(planned.problem);
+    const validation::ValidationReport report = validator.validate(planned.plan);
+    EXPECT_TRUE(report.ok()) << report.summary();
+    EXPECT_GT(report.samples, 0);
+  }
+  return planned;
+}
+
+TEST(Scenario, GlassesOnHead) {
+  const PlannedShot planned = planAndValidate(kTasks / "glasses_on_head.yaml");
+  // Fig. 1: both arms take part and the glasses change hands at least once, one hand always
+  // holding (the validator checks the holding).
+  EXPECT_GE(planned.plan.stats.regrasps, 1);
+  EXPECT_GE(countKind(planned.plan, planner::SegmentKind::kRegrasp), 1);
+  // The validator rejects the real plan once broken: one waypoint of the first transfer moved
+  // 10 cm down (into the table), or that transfer's grasp let go at its start.
+  const validation::PlanValidator validator(planned.problem);
+  int transfer = -1;
+  for (size_t s = 0; s < planned.plan.segments.size() && transfer < 0; ++s)
+    if (planned.plan.segments[s].kind == planner::SegmentKind::kTransfer &&
+        planned.plan.segments[s].path.size() > 2)
+      transfer = static_cast<int>(s);
+  ASSERT_GE(transfer, 0);
+  {
+    planner::ManipulationPlan broken = planned.plan;
+    auto& path = broken.segments[static_cast<size_t>(transfer)].path;
+    path[1].world_from_object[0].translation().z() -= 0.1;
+    EXPECT_FALSE(validator.validate(broken).ok());
+  }
+  {
+    planner::ManipulationPlan broken = planned.plan;
+    for (planner::ObjectHold& h : broken.segments[static_cast<size_t>(transfer)].holds) {
+      h.holders.clear();
+      h.grasp_ids.clear();
+      h.support = "table";
+    }
+    EXPECT_FALSE(validator.validate(broken).ok());
+  }
+  // Same seed, same plan.json, byte for byte.
+  const PlannedShot again = planShot(kTasks / "glasses_on_head.yaml", 1, kTimeLimitS);
+  PlanJsonOptions options;
+  options.shot = planned.loaded.shot.name;
+  options.timing = planned.timing;
+  PlanJsonOptions options_again = options;
+  options_again.timing = again.timing;
+  EXPECT_EQ(planToJson(planned.plan, options), planToJson(again.plan, options_again));
+}
+
+TEST(Scenario, ChessBox) {
+  const PlannedShot planned = planAndValidate(kTasks / "chess_box.yaml");
+  // Fig. 6: the robot's gripper joins the human's hands (three-arm grasps) at some point.
+  bool three_arm = false;
+  for (const planner::PlanSegment& s : planned.plan.segments)
+    for (const planner::ObjectHold& h : s.holds) three_arm = three_arm || h.holders.size() == 3;
+  EXPECT_TRUE(three_arm);
+}
+
+TEST(Scenario, BarSwap) {
+  const PlannedShot planned = planAndValidate(kTasks / "bar_swap.yaml");
+  // The ends are exchanged through a grasp at the centre (bar.grasps.yaml families).
+  EXPECT_GE(planned.plan.stats.regrasps, 1);
+}
+
+TEST(Scenario, GiveMugToRobot) {
+  const PlannedShot planned = planAndValidate(kTasks / "give_mug.yaml");
+  EXPECT_GE(countKind(planned.plan, planner::SegmentKind::kHandOver), 1);
+}
+
+TEST(Scenario, TwoObjectsInSequence) {
+  planAndValidate(kTasks / "two_objects.yaml");
+}
+
+void expectFailsInTime(const fs::path& script) {
+  const auto start = std::chrono::steady_clock::now();
+  const PlannedShot planned = planShot(script, 1, 10.0);
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_FALSE(planned.plan.status.ok());
+  EXPECT_EQ(exitCodeFor(planned.plan.status.code), ExitCode::kNoSolution);
+  EXPECT_NE(planned.plan.status.message.find("glasses"), std::string::npos)
+      << planned.plan.status.message;
+  EXPECT_FALSE(planned.plan.status.message.empty());
+  // Within the limit, plus loading and a second of slack for the 2-core machine.
+  EXPECT_LT(elapsed, 10.0 + 10.0);
+}
+
+TEST(Scenario, GoalInsideTheTableFails) {
+  expectFailsInTime(kData / "goal_inside_table.yaml");
+}
+
+TEST(Scenario, GoalOutOfReachFails) {
+  expectFailsInTime(kData / "goal_out_of_reach.yaml");
+}
+
+}  // namespace
+}  // namespace intent::app
