@@ -316,37 +316,48 @@ double ContactObject::meshSignedDistance(const ContactObject& link, const Eigen:
       link.winding(x.inverse() * impl_->tris[0][0]) <= 0)
     return d;  // apart, neither inside the other: exact
   // Intersecting (or one inside the other): the deepest sample of either surface inside the
-  // other. Only triangles that cross the other surface or lie inside it are sampled: the link's
-  // on a barycentric grid, the object's (possibly large) along its edges, spacing <= kMeshStep.
+  // other. Each triangle is split in four, recursively, where it crosses the other surface or
+  // lies inside it, down to edges under kMeshStep; the corners of the pieces are the samples.
   double depth = 0.0;
   auto sampleInto = [&](const std::vector<Tri>& tris, const Eigen::Isometry3d& to,
-                        const ContactObject& into, bool whole_faces) {
+                        const ContactObject& into) {
     const Box into_box = into.impl_->nodes[0].box;
+    std::vector<Tri> stack;
     for (const Tri& t0 : tris) {
-      const Tri t{to * t0[0], to * t0[1], to * t0[2]};
-      Box tb;
-      for (const auto& p : t) tb.add(p);
-      if (boxDistance(tb, into_box) > 0.0) continue;
-      const double gap =
-          into.impl_->minimise([&](const Box& b) { return boxDistance(b, tb); },
-                               [&](const Tri& u) { return triangleTriangleDistance(t, u); }, kInf);
-      if (gap > 0.0 && into.winding(t[0]) <= 0) continue;
-      auto sample = [&](const Vector3d& p) {
-        if (into.winding(p) > 0) depth = std::max(depth, into.surfaceDistance(p));
-      };
-      const double edge =
-          std::max({(t[1] - t[0]).norm(), (t[2] - t[1]).norm(), (t[0] - t[2]).norm()});
-      const int n = std::max(1, static_cast<int>(std::ceil(edge / kMeshStep)));
-      for (int i = 0; i <= n; ++i)
-        for (int j = 0; i + j <= n; ++j) {
-          if (!whole_faces && i != 0 && j != 0 && i + j != n) continue;
-          sample(t[0] + (t[1] - t[0]) * (double(i) / n) + (t[2] - t[0]) * (double(j) / n));
-          if (depth > depth_cap_m) return;
+      stack.push_back({to * t0[0], to * t0[1], to * t0[2]});
+      while (!stack.empty() && depth <= depth_cap_m) {
+        const Tri t = stack.back();
+        stack.pop_back();
+        Box tb;
+        for (const auto& p : t) tb.add(p);
+        if (boxDistance(tb, into_box) > 0.0) continue;
+        const double gap = into.impl_->minimise(
+            [&](const Box& b) { return boxDistance(b, tb); },
+            [&](const Tri& u) { return triangleTriangleDistance(t, u); }, kInf);
+        const bool inside = into.winding(t[0]) > 0;
+        if (gap > 0.0 && !inside) continue;  // wholly outside
+        for (const auto& p : t)
+          if (into.winding(p) > 0) depth = std::max(depth, into.surfaceDistance(p));
+        const double edge =
+            std::max({(t[1] - t[0]).norm(), (t[2] - t[1]).norm(), (t[0] - t[2]).norm()});
+        if (edge <= kMeshStep) {
+          const Vector3d c = (t[0] + t[1] + t[2]) / 3.0;
+          if (into.winding(c) > 0) depth = std::max(depth, into.surfaceDistance(c));
+          continue;
         }
+        const Vector3d m01 = 0.5 * (t[0] + t[1]), m12 = 0.5 * (t[1] + t[2]),
+                       m20 = 0.5 * (t[2] + t[0]);
+        stack.push_back({t[0], m01, m20});
+        stack.push_back({m01, t[1], m12});
+        stack.push_back({m20, m12, t[2]});
+        stack.push_back({m01, m12, m20});
+      }
+      stack.clear();
+      if (depth > depth_cap_m) return;
     }
   };
-  sampleInto(link.impl_->tris, x, *this, true);
-  if (depth <= depth_cap_m) sampleInto(impl_->tris, x.inverse(), link, false);
+  sampleInto(link.impl_->tris, x, *this);
+  if (depth <= depth_cap_m) sampleInto(impl_->tris, x.inverse(), link);
   return -depth;
 }
 
