@@ -39,10 +39,15 @@ int shell(const std::string& command, std::string* output = nullptr) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
 }
 
-// Stops the cluster when the test ends, whether it passed, failed or threw.
+// Stops the cluster when the test ends, whether it passed, failed or threw (by the pid files in
+// `dir`, so the folder is removed only after).
 struct ClusterGuard {
-  fs::path dir;
-  ~ClusterGuard() { shell(quoted(kScripts / "render-farm-cluster") + " stop " + quoted(dir)); }
+  fs::path dir, work;
+  ~ClusterGuard() {
+    shell(quoted(kScripts / "render-farm-cluster") + " stop " + quoted(dir));
+    std::error_code ec;
+    fs::remove_all(work, ec);
+  }
 };
 
 TEST(SlurmFarm, ThreeChunkArrayEqualsOneFullRender) {
@@ -54,7 +59,7 @@ TEST(SlurmFarm, ThreeChunkArrayEqualsOneFullRender) {
   const fs::path work = fs::temp_directory_path() / ("intent_farm_" + std::to_string(getpid()));
   fs::remove_all(work);
   fs::create_directories(work);
-  ClusterGuard guard{work / "cluster"};
+  ClusterGuard guard{work / "cluster", work};
   std::string log;
   ASSERT_EQ(shell(quoted(kScripts / "render-farm-cluster") + " start " + quoted(guard.dir) +
                       " --watch " + std::to_string(getpid()),
@@ -66,11 +71,11 @@ TEST(SlurmFarm, ThreeChunkArrayEqualsOneFullRender) {
   const fs::path task = fs::path(INTENT_SOURCE_DIR) / "assets" / "tasks" / "glasses_on_head.yaml";
   const std::string options = "--size 128x72 --synthetic 0.75 --fps 12";
   const fs::path farm = work / "farm";
-  const std::string submit = "SLURM_CONF=" + quoted(guard.dir / "slurm.conf") + " " +
+  const std::string submit = "SLURM_CONF=" + quoted(guard.dir / "slurm.conf") + " timeout 120 " +
                              quoted(kScripts / "render-farm") + " " + quoted(task) + " -o " +
                              quoted(farm) + " --frames 1-9 --chunks 3 --intent " +
                              quoted(app::testing::intentBinary()) + " --wait -- " + options;
-  ASSERT_EQ(shell("timeout 120 " + submit, &log), 0) << log;
+  ASSERT_EQ(shell(submit, &log), 0) << log;
 
   // Every chunk ran, each on its own range.
   int chunk_logs = 0;
@@ -92,7 +97,6 @@ TEST(SlurmFarm, ThreeChunkArrayEqualsOneFullRender) {
     ASSERT_TRUE(fs::exists(farm / name)) << name << " was not rendered by the farm";
     EXPECT_EQ(engine::readImage(farm / name).rgb, engine::readImage(full / name).rgb) << name;
   }
-  fs::remove_all(work);
 }
 
 }  // namespace
