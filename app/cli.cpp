@@ -10,6 +10,7 @@
 
 #include "app/diagnostic.hpp"
 #include "app/did_you_mean.hpp"
+#include "app/export_command.hpp"
 #include "app/plan_command.hpp"
 #include "app/render_shot.hpp"
 #include "app/synthetic_animation.hpp"
@@ -31,6 +32,7 @@ const char* const kMainHelp =
     "commands:\n"
     "  check   validate a task script completely (syntax, names, files, types, units)\n"
     "  plan    plan the script's tasks and write plan.json\n"
+    "  export  write the shot as glTF 2.0 (.glb/.gltf) or the skeleton as BVH\n"
     "  render  render the script's scene to PNG frames\n"
     "\n"
     "options for every command:\n"
@@ -376,15 +378,14 @@ ExitCode dispatch(const std::vector<std::string>& args, Console& console) {
     console.result(topic == "check"    ? kCheckHelp
                    : topic == "render" ? kRenderHelp
                    : topic == "plan"   ? kPlanHelp
+                   : topic == "export" ? kExportHelp
                                        : kMainHelp);
     return ExitCode::kSuccess;
   }
-  if (command == "export")
-    usageError("'intent export' is not in this version (it arrives with the exporter); "
-               "commands: check, plan, render");
+  if (command == "export") return runExportCommand(rest, console);
   usageError("unknown command '" + command + "'" +
-             didYouMean(command, {"check", "plan", "render", "help"}) +
-             "; commands: check, plan, render (see 'intent --help')");
+             didYouMean(command, {"check", "plan", "render", "export", "help"}) +
+             "; commands: check, plan, render, export (see 'intent --help')");
 }
 
 }  // namespace
