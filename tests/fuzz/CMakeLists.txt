@@ -52,3 +52,19 @@ add_executable(urdf_fuzz
   ${INTENT_ROOT}/planner/common/status.cpp)
 target_link_options(urdf_fuzz PRIVATE -fsanitize=fuzzer)
 target_link_libraries(urdf_fuzz PRIVATE Eigen3::Eigen PkgConfig::URDFDOM)
+
+# The grasp-set reader, against the shipped human's rig file and the arm6 robot's gripper.
+add_executable(grasp_set_fuzz
+  grasp_set_fuzz.cpp
+  ${INTENT_ROOT}/app/grasp_set_reader.cpp
+  ${INTENT_ROOT}/app/rig_file.cpp
+  ${INTENT_ROOT}/app/yaml_document.cpp
+  ${INTENT_ROOT}/app/urdf.cpp
+  ${INTENT_ROOT}/app/diagnostic.cpp
+  ${INTENT_ROOT}/app/did_you_mean.cpp
+  ${INTENT_ROOT}/planner/manipulation/grasp.cpp
+  ${INTENT_ROOT}/planner/kinematics/kinematic_tree.cpp
+  ${INTENT_ROOT}/planner/common/random.cpp
+  ${INTENT_ROOT}/planner/common/status.cpp)
+target_link_options(grasp_set_fuzz PRIVATE -fsanitize=fuzzer)
+target_link_libraries(grasp_set_fuzz PRIVATE Eigen3::Eigen yaml-cpp PkgConfig::URDFDOM)

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string>
 
+#include "app/diagnostic.hpp"
 #include "app/urdf.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
