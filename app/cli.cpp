@@ -15,6 +15,7 @@
 #include "app/render_shot.hpp"
 #include "app/synthetic_animation.hpp"
 #include "app/task_script.hpp"
+#include "engine/assets/data_directory.hpp"
 
 namespace intent::app {
 
@@ -291,7 +292,8 @@ ExitCode runRender(const std::vector<std::string>& all_args, Console& console) {
     char* end = nullptr;
     const double seconds = std::strtod(text.c_str(), &end);
     if (text.empty() || end != text.c_str() + text.size() || !(seconds > 0) || seconds > 3600)
-      usageError("--synthetic '" + text + "' must be a duration in seconds, above 0 and at most 3600");
+      usageError("--synthetic '" + text +
+                 "' must be a duration in seconds, above 0 and at most 3600");
     synthetic_s = seconds;
   }
   for (const fs::path& file : {request.video, request.contact_sheet}) {
@@ -359,6 +361,8 @@ ExitCode dispatch(const std::vector<std::string>& args, Console& console) {
   }
   if (version && command.empty()) {
     console.result(std::string("intent ") + kVersion);
+    console.detail("data: " +
+                   engine::dataDirectory().string());  // with -v: where shaders/ and assets/ are
     return ExitCode::kSuccess;
   }
   if (help && command.empty()) {
