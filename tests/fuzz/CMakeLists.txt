@@ -29,6 +29,10 @@ add_subdirectory(${INTENT_ROOT}/engine ${CMAKE_BINARY_DIR}/engine)
 add_executable(task_script_fuzz
   task_script_fuzz.cpp
   ${INTENT_ROOT}/app/task_script.cpp
+  ${INTENT_ROOT}/app/grasp_set_reader.cpp
+  ${INTENT_ROOT}/app/rig_file.cpp
+  ${INTENT_ROOT}/app/yaml_document.cpp
+  ${INTENT_ROOT}/planner/manipulation/grasp.cpp
   ${INTENT_ROOT}/app/asset_check.cpp
   ${INTENT_ROOT}/app/did_you_mean.cpp
   ${INTENT_ROOT}/app/diagnostic.cpp
