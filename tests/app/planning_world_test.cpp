@@ -67,7 +67,7 @@ TEST(PlanningWorld, GlassesOnHeadScene) {
   // (0.04785, 0, 0.0769); it turns with the swivel about the chair's vertical axis.
   ASSERT_EQ(problem.sites.size(), 1u);
   const planner::SiteModel& head = problem.sites[0];
-  auto sitePosition = [&](double swivel) {
+  auto sitePosition = [&](double swivel) -> Eigen::Vector3d {  // a value: translation() of a temporary dangles
     Eigen::VectorXd q = zero;
     q[human.human->swivelVariable()] = swivel;
     return (human.world_from_base * tree.linkPose(q, head.link) * head.parent_from_site)
