@@ -151,14 +151,53 @@ std::optional<std::string> checkGlb(const std::string& bytes, const fs::path& fo
   return checkGltfJson(*json, bin_length.value_or(0), folder);
 }
 
+// Wavefront OBJ: at least one vertex, and every face names at least three of them (assimp
+// quietly drops an empty 'f' line; a file with one is damaged, as assimp-testmodels'
+// invalid/malformed2.obj is).
 std::optional<std::string> checkObj(const std::string& text) {
   std::istringstream lines(text);
   std::string line;
-  while (std::getline(lines, line)) {
-    size_t start = line.find_first_not_of(" \t");
-    if (start != std::string::npos && line.compare(start, 2, "v ") == 0) return std::nullopt;
+  bool has_vertex = false;
+  for (int number = 1; std::getline(lines, line); ++number) {
+    std::istringstream words(line);
+    std::string keyword;
+    if (!(words >> keyword)) continue;
+    if (keyword == "v") has_vertex = true;
+    if (keyword != "f") continue;
+    int corners = 0;
+    for (std::string corner; words >> corner && corner[0] != '#';) ++corners;
+    if (corners < 3)
+      return "it is a damaged Wavefront OBJ mesh: the face on line " + std::to_string(number) +
+             " names " + std::to_string(corners) + " vertices; a face needs at least 3";
   }
-  return "it is not a Wavefront OBJ mesh: it has no vertex ('v') lines";
+  if (!has_vertex) return "it is not a Wavefront OBJ mesh: it has no vertex ('v') lines";
+  return std::nullopt;
+}
+
+// Object File Format: the header's vertex and face counts must fit in the file (each vertex
+// takes at least 6 bytes, "0 0 0\n"; each face at least 8, "3 0 1 2\n"; the last may lack its
+// newline). assimp trusts the counts and reserves memory for them: assimp-testmodels'
+// invalid/OutOfMemory.off asks for 3.5e11 vertices.
+std::optional<std::string> checkOff(const std::string& text) {
+  std::istringstream words(text);
+  std::string keyword;
+  if (!(words >> keyword) || keyword.size() < 3 ||
+      keyword.compare(keyword.size() - 3, 3, "OFF") != 0)
+    return std::nullopt;  // no header keyword: the importer decides
+  std::string word;
+  std::uint64_t counts[2] = {0, 0};
+  for (auto& count : counts) {
+    while (words >> word && word[0] == '#') std::getline(words, word);  // comment lines
+    if (!words || word.find_first_not_of("0123456789") != std::string::npos || word.size() > 19)
+      return "it is a damaged OFF mesh: its header has no vertex and face counts";
+    count = std::stoull(word);
+  }
+  const std::uint64_t bytes = text.size();
+  if (counts[0] > bytes / 6 || counts[1] > bytes / 8 || counts[0] * 6 + counts[1] * 8 > bytes + 1)
+    return "it is a damaged OFF mesh: its header declares " + std::to_string(counts[0]) +
+           " vertices and " + std::to_string(counts[1]) + " faces, more than its " +
+           std::to_string(text.size()) + " bytes can hold";
+  return std::nullopt;
 }
 
 // The importer's message without the "FILE: " it starts with (the caller names the file).
@@ -204,9 +243,7 @@ std::optional<std::string> checkUrdf(const std::string& xml, const fs::path& fol
 }  // namespace
 
 const std::vector<std::string>& supportedModelExtensions() {
-  static const std::vector<std::string> extensions = {".glb", ".gltf", ".obj", ".fbx", ".dae",
-                                                      ".b3d", ".ply",  ".stl", ".3ds", ".x"};
-  return extensions;
+  return engine::importableExtensions();
 }
 
 std::optional<std::string> validateAssetFile(const fs::path& file, AssetKind kind) {
@@ -226,12 +263,11 @@ std::optional<std::string> validateAssetFile(const fs::path& file, AssetKind kin
   if (kind == AssetKind::kUrdf) return checkUrdf(bytes, folder);
 
   const std::string ext = lowerExtension(file);
-  const auto& supported = supportedModelExtensions();
-  if (std::find(supported.begin(), supported.end(), ext) == supported.end()) {
+  if (!engine::isImportableExtension(ext)) {
     std::string list;
-    for (const auto& e : supported) list += (list.empty() ? "" : ", ") + e;
+    for (const auto& e : supportedModelExtensions()) list += (list.empty() ? "" : " ") + e;
     return "its format '" + (ext.empty() ? std::string("(no extension)") : ext) +
-           "' is not supported (expected one of " + list + ")";
+           "' is not one the model importer (assimp) reads: " + list;
   }
   // Cheap structural checks first: they name the exact defect (truncation, bad magic).
   std::optional<std::string> problem;
@@ -244,6 +280,8 @@ std::optional<std::string> validateAssetFile(const fs::path& file, AssetKind kin
                   : checkGltfJson(bytes, std::nullopt, folder);
   } else if (ext == ".obj") {
     problem = checkObj(bytes);
+  } else if (ext == ".off") {
+    problem = checkOff(bytes);
   }
   if (problem) return problem;
   // Then the engine's importer, exactly as the renderer will load it.

@@ -17,8 +17,9 @@ enum class AssetKind {
 
 // Checks that `file` exists, is a readable, non-empty regular file, and is structurally sound
 // for its kind: GLB header, version, declared length and chunk table (catches truncation);
-// glTF JSON well-formed with its external buffers present and long enough; OBJ has vertices;
-// URDF parses and the meshes it names exist; then models are imported by the engine's importer
+// glTF JSON well-formed with its external buffers present and long enough; OBJ has vertices
+// and no face of fewer than three; OFF's declared counts fit in the file; any other format
+// assimp imports (engine::importableExtensions) goes straight to the importer; URDF parses and the meshes it names exist; then models are imported by the engine's importer
 // (engine::loadModel), exactly as the renderer will load them. Returns what is wrong, or
 // nothing when it is fine.
 std::optional<std::string> validateAssetFile(const std::filesystem::path& file, AssetKind kind);
@@ -31,7 +32,7 @@ std::optional<double> modelTopHeight(const std::filesystem::path& file);
 // loaded.
 std::vector<std::string> modelSkeletonNodeNames(const std::filesystem::path& file);
 
-// The model file extensions accepted (lower case, with the dot).
+// The model file extensions accepted (lower case, with the dot): every one assimp imports.
 const std::vector<std::string>& supportedModelExtensions();
 
 }  // namespace intent::app

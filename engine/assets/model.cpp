@@ -274,6 +274,39 @@ Model loadModel(const std::filesystem::path& file, const ImportOptions& options)
   return model;
 }
 
+const std::vector<std::string>& importableExtensions() {
+  static const std::vector<std::string> extensions = [] {
+    Assimp::Importer importer;
+    std::string list;  // "*.3d;*.3ds;..."
+    importer.GetExtensionList(list);
+    std::vector<std::string> out;
+    size_t at = 0;
+    while (at < list.size()) {
+      size_t end = list.find(';', at);
+      if (end == std::string::npos) end = list.size();
+      std::string pattern = list.substr(at, end - at);
+      if (pattern.rfind("*", 0) == 0) pattern.erase(0, 1);
+      std::transform(pattern.begin(), pattern.end(), pattern.begin(),
+                     [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+      if (pattern.size() > 1 && pattern[0] == '.') out.push_back(pattern);
+      at = end + 1;
+    }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+  }();
+  return extensions;
+}
+
+bool isImportableExtension(std::string extension) {
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (extension.empty()) return false;
+  if (extension[0] != '.') extension.insert(0, ".");
+  const auto& all = importableExtensions();
+  return std::binary_search(all.begin(), all.end(), extension);
+}
+
 TextureImage loadTextureImage(const std::filesystem::path& file) {
   TextureImage image;
   image.source = file.string();

@@ -99,6 +99,12 @@ class AssetError : public std::runtime_error {
 // bone weights per vertex (renormalised), the root rotated into Z-up. Throws AssetError.
 Model loadModel(const std::filesystem::path& file, const ImportOptions& options = {});
 
+// The file extensions assimp (as linked here) has an importer for: lower case, with the dot,
+// sorted (".3ds", ".dae", ".zae", ...). loadModel reads exactly these.
+const std::vector<std::string>& importableExtensions();
+// Whether `extension` (".ZAE" or "zae", any case) is one of importableExtensions().
+bool isImportableExtension(std::string extension);
+
 // Reads an image file as a base-colour texture (for formats, such as minetest's .b3d, whose
 // textures are assigned by the application rather than named in the file). Throws AssetError.
 TextureImage loadTextureImage(const std::filesystem::path& file);

@@ -61,7 +61,13 @@ TEST(AssetCheck, ReportsBrokenGltfObjAndUrdf) {
 }
 
 TEST(AssetCheck, RejectsUnsupportedFormats) {
-  EXPECT_EQ(problemWith("grasps.yaml").rfind("its format '.yaml' is not supported", 0), 0u);
+  // The list is assimp's own (engine::importableExtensions), not a fixed one.
+  const std::string problem = problemWith("grasps.yaml");
+  EXPECT_EQ(problem.rfind("its format '.yaml' is not one the model importer (assimp) reads: ", 0),
+            0u)
+      << problem;
+  EXPECT_NE(problem.find(" .zae "), std::string::npos) << problem;
+  EXPECT_NE(problem.find(" .off "), std::string::npos) << problem;
 }
 
 }  // namespace

@@ -1,3 +1,3 @@
-# expect: 49_unsupported_asset_format.yaml:3:26: error: asset of prop 'table' '../files/grasps.yaml': its format '.yaml' is not supported (expected one of .glb, .gltf, .obj, .fbx, .dae, .b3d, .ply, .stl, .3ds, .x)
+# expect: 49_unsupported_asset_format.yaml:3:26: error: asset of prop 'table' '../files/grasps.yaml': its format '.yaml' is not one the model importer (assimp) reads: .3d .3ds .3mf .ac .ac3d .acc .amf .ase .ask .assbin .b3d .blend .bsp .bvh .cob .csm .dae .dxf .enff .fbx .glb .gltf .hmp .ifc .ifczip .iqm .irr .irrmesh .lwo .lws .lxo .md2 .md3 .md5anim .md5camera .md5mesh .mdc .mdl .mesh .mesh.xml .mot .ms3d .ndo .nff .obj .off .ogex .pk3 .ply .pmx .prj .q3o .q3s .raw .scn .sib .smd .step .stl .stp .ter .uc .vta .x .x3d .x3db .xgl .xml .zae .zgl
 props:
   - {name: table, asset: ../files/grasps.yaml}
