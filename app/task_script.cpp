@@ -1330,6 +1330,7 @@ Shot Compiler::compile(std::string_view text_view) {
                        "a task script is one YAML document; this is a second one ('---')");
     }
     root = YAML::Load(text);
+    checkQuotesClosed(text, display_.string());
   } catch (const YAML::Exception& e) {
     SourceLocation where = yamlSyntaxLocation(e, display_.string());
     const std::string message = explainYamlSyntaxError(e, text, where);

@@ -5,10 +5,12 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <system_error>
 
 #include "app/did_you_mean.hpp"
+#include <yaml-cpp/eventhandler.h>
 
 namespace intent::app {
 
@@ -27,7 +29,80 @@ std::string joined(const std::vector<std::string>& words) {
   return list;
 }
 
+// Collects the marks of quoted scalars (yaml-cpp tags them "!"), keys and values alike.
+class QuotedScalars : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> marks;
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t,
+                const std::string&) override {
+    if (tag == "!") marks.push_back(mark);
+  }
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+// Whether the quoted scalar opening at text[open] is closed before the end of the text.
+// Double quotes escape with '\\', single quotes by doubling ('').
+bool quoteIsClosed(std::string_view text, size_t open) {
+  const char quote = text[open];
+  for (size_t i = open + 1; i < text.size(); ++i) {
+    if (quote == '"' && text[i] == '\\') {
+      ++i;
+    } else if (text[i] == quote) {
+      if (quote == '\'' && i + 1 < text.size() && text[i + 1] == '\'') {
+        ++i;
+        continue;
+      }
+      return true;
+    }
+  }
+  return false;
+}
+
 }  // namespace
+
+namespace {
+
+// The first quoted scalar of the first document that is left open, with its quote character.
+std::optional<std::pair<YAML::Mark, char>> unclosedQuote(std::string_view text) {
+  const std::string owned(text);
+  std::istringstream stream(owned);
+  YAML::Parser parser(stream);
+  QuotedScalars quoted;
+  try {
+    parser.HandleNextDocument(quoted);  // the first document only (see task_script.cpp)
+  } catch (const YAML::Exception&) {
+    return std::nullopt;  // a syntax error of its own, reported by the loader
+  }
+  for (const YAML::Mark& mark : quoted.marks) {
+    if (mark.pos < 0 || static_cast<size_t>(mark.pos) >= text.size()) continue;
+    const size_t open = static_cast<size_t>(mark.pos);
+    if (text[open] != '"' && text[open] != '\'') continue;  // a block scalar (| or >)
+    if (!quoteIsClosed(text, open)) return std::make_pair(mark, text[open]);
+  }
+  return std::nullopt;
+}
+
+std::string unclosedQuoteMessage(char quote) {
+  return std::string("YAML syntax: this quote (") + quote +
+         ") is never closed; the quoted text runs to the end of the file";
+}
+
+}  // namespace
+
+void checkQuotesClosed(std::string_view text, const std::string& file) {
+  if (const auto open = unclosedQuote(text))
+    throw InputError({file, open->first.line + 1, open->first.column + 1},
+                     unclosedQuoteMessage(open->second));
+}
 
 YamlDocument::YamlDocument(std::string file, std::string_view text) : file_(std::move(file)) {
   const std::string owned(text);
@@ -38,6 +113,7 @@ YamlDocument::YamlDocument(std::string file, std::string_view text) : file_(std:
     const std::string message = explainYamlSyntaxError(e, owned, where);
     throw InputError(where, message);
   }
+  checkQuotesClosed(owned, file_);
   if (!root_.IsDefined() || root_.IsNull()) throw InputError({file_, 1, 1}, "the file is empty");
 }
 
@@ -189,6 +265,15 @@ std::string explainYamlSyntaxError(const YAML::Exception& e, std::string_view te
   };
   for (const auto& [terse, plain] : kPlainer)
     if (e.msg == terse) return std::string("YAML syntax: ") + plain;
+  // A quote left open on the file's last line, with no newline after it: yaml-cpp reports the
+  // end of the file; with the newline it accepts the text (checkQuotesClosed). Point at the quote.
+  if (e.msg == "illegal EOF in scalar") {
+    if (const auto open = unclosedQuote(std::string(text) + "\n")) {
+      where.line = open->first.line + 1;
+      where.column = open->first.column + 1;
+      return unclosedQuoteMessage(open->second);
+    }
+  }
   return "YAML syntax: " + e.msg;
 }
 

@@ -81,6 +81,10 @@ class YamlMap {
 // ..."). A tab in the indentation moves `where` onto the tab.
 std::string explainYamlSyntaxError(const YAML::Exception& error, std::string_view text,
                                    SourceLocation& where);
+// yaml-cpp accepts a quoted scalar left open at the end of the text (`- "put glasses` and
+// nothing after) and silently ends it there; this throws InputError at the opening quote.
+// Call it on text that YAML::Load accepted.
+void checkQuotesClosed(std::string_view text, const std::string& file);
 // The location of a yaml-cpp exception in `file`, 1-based (1:1 when yaml-cpp gives none).
 SourceLocation yamlSyntaxLocation(const YAML::Exception& error, const std::string& file);
 

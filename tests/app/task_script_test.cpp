@@ -217,6 +217,23 @@ TEST(TaskScript, ArticlesAndQuotedSentencesAreAccepted) {
   EXPECT_EQ(shot.tasks[1].verb, TaskVerb::kMove);
 }
 
+TEST(TaskScript, AQuoteLeftOpenIsASyntaxErrorAtTheQuote) {
+  // yaml-cpp ends an unclosed quoted scalar at the end of the text without complaint.
+  const std::string open_double = " is never closed; the quoted text runs to the end of the file";
+  EXPECT_EQ(errorOf(kScene + "tasks:\n  - \"put cup on goal"),
+            "10:5: YAML syntax: this quote (\")" + open_double);
+  EXPECT_EQ(errorOf(kScene + "tasks:\n  - 'put cup on goal\n"),
+            "10:5: YAML syntax: this quote (')" + open_double);
+  // Left open in the middle, it swallows the rest of the file: still an error at the quote.
+  EXPECT_EQ(errorOf(kScene + "tasks:\n  - \"put cup on goal\n  - put cup on table\n"),
+            "10:5: YAML syntax: this quote (\")" + open_double);
+  // Escaped and doubled quotes inside closed scalars are not openings.
+  EXPECT_EQ(compileText(kScene + "description: \"a \\\" b\"\ntasks:\n  - 'put cup on goal'\n")
+                .tasks.size(),
+            1u);
+  EXPECT_EQ(compileText(kScene + "description: 'it''s'\n").tasks.size(), 0u);
+}
+
 TEST(TaskScript, ErrorsPointAtTheOffendingWord) {
   // Line 10 is the task; the plain scalar starts at column 5; "cupp" at offset 4.
   EXPECT_EQ(errorOf(kScene + "tasks:\n  - put cupp on goal\n"),
