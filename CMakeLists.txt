@@ -28,8 +28,9 @@ find_package(PkgConfig REQUIRED)
 
 include_directories(${PROJECT_SOURCE_DIR})
 
-# Where the data directories live at run time (shaders/, assets/): engine::dataDirectory() looks
-# at $INTENT_DATA_DIR, then <bin>/../share/intent (an installed tree), then this source tree.
+# Where the data directories live at run time (shaders/, assets/): engine::dataDirectory()
+# (engine/assets/data_directory.cpp) takes $INTENT_DATA_DIR when set, else <bin>/../share/intent
+# when it holds shaders/ (an installed tree), else this source tree (INTENT_SOURCE_DIR, below).
 add_compile_definitions(INTENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" INTENT_VERSION="${PROJECT_VERSION}")
 
 # The layering rule (planner/ and engine/ never include each other, app/ or YAML; planner/ does no

@@ -73,6 +73,35 @@ TEST(RenderShot, WritesNumberedFramesAndRangesMatchTheFullRender) {
             engine::readImage(full.output_dir / "table_shot.0002.png").rgb);
 }
 
+// World-space bounds of one instance of a loaded shot, in its rest pose.
+Eigen::AlignedBox3f worldBounds(const ShotScene& scene, const std::string& name) {
+  const int i = scene.find(name);
+  EXPECT_GE(i, 0) << name;
+  const engine::ShotInstance& instance = scene.instances.at(static_cast<size_t>(i));
+  const engine::Model& model = scene.models.at(static_cast<size_t>(instance.model));
+  const Eigen::AlignedBox3f local = engine::modelBounds(model, engine::Pose(model).worldTransforms());
+  Eigen::AlignedBox3f world;
+  for (int c = 0; c < 8; ++c)
+    world.extend(instance.world_from_model *
+                 local.corner(static_cast<Eigen::AlignedBox3f::CornerType>(c)));
+  return world;
+}
+
+TEST(RenderShot, ObjectsRestOnTheirSupport) {
+  if (!std::filesystem::exists(kProps / "table.glb")) GTEST_SKIP() << "assets not generated";
+  // The mug's height is left open (support_height_known false): the scene the renderer draws
+  // lifts its lowest point onto the table's top. Float coordinates under 1 m: 1e-6 m.
+  const ShotScene scene = loadShotScene(tableShot());
+  const Eigen::AlignedBox3f table = worldBounds(scene, "table");
+  const Eigen::AlignedBox3f mug = worldBounds(scene, "mug");
+  EXPECT_GT(table.max().z(), 0.5f);  // a table, not a mat
+  EXPECT_NEAR(mug.min().z(), table.max().z(), 1e-6);
+  // Where the script put it on the surface: (0.5, 0.1), inside the table's outline.
+  EXPECT_NEAR(mug.center().x(), 0.5, 0.05);
+  EXPECT_NEAR(mug.center().y(), 0.1, 0.05);
+  EXPECT_TRUE(table.min().x() < mug.min().x() && mug.max().x() < table.max().x());
+}
+
 TEST(RenderShot, BadAssetIsAnInputErrorAndNothingIsWritten) {
   Shot shot = tableShot();
   const auto bad = freshDir("assets");
