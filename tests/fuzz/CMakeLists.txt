@@ -29,6 +29,12 @@ add_subdirectory(${INTENT_ROOT}/engine ${CMAKE_BINARY_DIR}/engine)
 add_executable(task_script_fuzz
   task_script_fuzz.cpp
   ${INTENT_ROOT}/app/task_script.cpp
+  ${INTENT_ROOT}/app/task_script_actors.cpp
+  ${INTENT_ROOT}/app/task_script_names.cpp
+  ${INTENT_ROOT}/app/task_script_reader.cpp
+  ${INTENT_ROOT}/app/task_script_scene.cpp
+  ${INTENT_ROOT}/app/task_script_tasks.cpp
+  ${INTENT_ROOT}/app/task_script_units.cpp
   ${INTENT_ROOT}/app/grasp_set_reader.cpp
   ${INTENT_ROOT}/app/rig_file.cpp
   ${INTENT_ROOT}/app/yaml_document.cpp
