@@ -603,13 +603,45 @@ HumanActor buildHumanActor(const ActorSpec& actor, const engine::Model& model, c
   }
   Eigen::VectorXd rest = Eigen::VectorXd::Zero(tree.dof());
   if (!actor.rest_joints_rad.empty()) {
-    if (static_cast<int>(actor.rest_joints_rad.size()) != tree.dof())
+    // Explicit angles: the rig's 7 arm DOFs (upper arm 3, lower arm 2, hand 2, each bone's in
+    // the rig file's order) per arm of `arms`. Each bone turns from its rest frame by the
+    // product of its DOF rotations, first DOF outermost (R = R(dof0) R(dof1) ...), and children
+    // inherit their parent's turn; the planner's 7 arm joints are then read off the posed
+    // upper arm, forearm direction and hand (armJointsFor). Arms not listed keep the rest pose.
+    const size_t expected = 7 * actor.arms.size();
+    if (actor.rest_joints_rad.size() != expected)
       throw InputError(actor.where, "rest of '" + actor.name + "' lists " +
                                         std::to_string(actor.rest_joints_rad.size()) +
-                                        " joint angles; the seated human has " +
-                                        std::to_string(tree.dof()) +
-                                        " (swivel, 7 per arm, 19 per hand; docs/kinematics.md)");
-    rest = Eigen::Map<const Eigen::VectorXd>(actor.rest_joints_rad.data(), tree.dof());
+                                        " joint angles; expected 7 per arm of `arms` (" +
+                                        std::to_string(expected) + "; docs/task-scripts.md)");
+    if (!rig)
+      throw InputError(actor.where, "rest of '" + actor.name +
+                                        "' gives joint angles, which need the DOF axes of a rig "
+                                        "file beside the asset (docs/rigs.md); use a named rest");
+    rest = bind.bind_q;
+    size_t k = 0;
+    for (const std::string& arm_name : actor.arms) {
+      const int s = arm_name == "left" ? 1 : 0;
+      Matrix3d turn = Matrix3d::Identity();  // model frame, accumulated down the arm
+      Matrix3d turned[3];
+      for (int b = 0; b < 3; ++b) {
+        const std::string bone = arm_name + (b == 0 ? "UpperArm" : b == 1 ? "LowerArm" : "Hand");
+        const RigBone* rb = rig->findBone(bone);
+        const size_t count = b == 0 ? 3 : 2;
+        if (rb == nullptr || rb->dofs.size() != count)
+          throw InputError(actor.where, "rest of '" + actor.name + "': the rig's bone '" + bone +
+                                            "' needs " + std::to_string(count) + " DOFs");
+        for (const RigDof& dof : rb->dofs)
+          turn = turn * Eigen::AngleAxisd(actor.rest_joints_rad[k++], dof.axis.normalized())
+                            .toRotationMatrix();
+        turned[b] = torso_from_model_r * turn * torso_from_model_r.transpose();
+      }
+      const Eigen::VectorXd q = armJointsFor(body->arm(kSides[s]), turned[0] * sides[s].upper_arm_r,
+                                             turned[1] * sides[s].forearm,
+                                             turned[2] * sides[s].hand_r);
+      const std::vector<int>& vars = body->armVariables(kSides[s]);
+      for (int j = 0; j < planner::HumanArm::kDof; ++j) rest[vars[j]] = q[j];
+    }
   } else if (actor.rest == "arms_out") {
     rest = bind.bind_q;
   } else if (actor.rest != "arms_down") {

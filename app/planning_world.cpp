@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 
 #include "app/diagnostic.hpp"
+#include "app/human_model.hpp"
 #include "planner/kinematics/human_body.hpp"
 
 namespace intent::app {
@@ -16,24 +18,10 @@ using planner::ArmSide;
 using planner::LinkGeometrySpec;
 using planner::TriangleMesh;
 
-constexpr double kDeg = M_PI / 180.0;
-
-// The seated human's shoulders sit 0.34 H above the seat (HumanBodyParameters' convention).
-constexpr double kShoulderAboveSeatPerStature = 0.34;
-
-std::string sideName(ArmSide side) {
-  return side == ArmSide::kLeft ? "left" : "right";
-}
-
-// A capsule hull along the link's -z from the origin (the human arm's segment convention).
-LinkGeometrySpec downwardCapsule(int link, const std::string& name, double radius_m,
-                                 double length_m) {
-  LinkGeometrySpec spec;
-  spec.link = link;
-  spec.mesh = planner::makeCapsuleMesh(name, radius_m, length_m, 8);
-  spec.link_from_mesh = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX());  // +z -> -z
-  return spec;
-}
+// How the seated human is placed; kept for the sites.
+struct HumanFrames {
+  Eigen::Isometry3d torso_from_model = Eigen::Isometry3d::Identity();  // the rig's constant
+};
 
 // Model-from-node transforms of a model at rest, by node name.
 std::optional<Eigen::Isometry3d> restNodePose(const engine::Model& model, const std::string& name) {
@@ -45,124 +33,26 @@ std::optional<Eigen::Isometry3d> restNodePose(const engine::Model& model, const 
   return pose;
 }
 
-// How the seated human is built and placed; kept for the sites.
-struct HumanFrames {
-  Eigen::Isometry3d world_from_model;  // the actor's asset frame
-  Eigen::Isometry3d world_from_seat;   // HumanBody's root
-  Eigen::Isometry3d model_from_torso;  // torso at swivel 0, in the model frame
-};
-
-// The seated human as HumanBody (docs/kinematics.md), its shoulders taken from the asset's
-// upper-arm bones, placed so that the torso frame (x right, y forward, z up) matches the
-// asset's model frame (X forward, Y left, Z up) turned by the swivel.
+// The seated human, built from its skinned asset by buildHumanActor (app/human_model.hpp):
+// the same skeleton, capsules and hand-bone effector frames that app::bind poses for the
+// renderer and the exporter. The seat prop rides on the torso link (the chair turns with it).
 ActorModel humanActor(const ActorSpec& spec, const LoadedActor& loaded, const PropSpec* seat_spec,
                       const LoadedProp* seat, HumanFrames& frames) {
-  planner::HumanBodyParameters parameters = planner::HumanBodyParameters::fromStature(1.75);
-  const auto left = restNodePose(*loaded.model, spec.bone_names.count("leftUpperArm")
-                                                    ? spec.bone_names.at("leftUpperArm")
-                                                    : "leftUpperArm");
-  const auto right = restNodePose(*loaded.model, spec.bone_names.count("rightUpperArm")
-                                                     ? spec.bone_names.at("rightUpperArm")
-                                                     : "rightUpperArm");
-  if (!left || !right)
-    throw InputError(spec.where, "actor '" + spec.name +
-                                     "': its model has no leftUpperArm/rightUpperArm bones to "
-                                     "place the shoulders (map them with bone_names)");
-  const double shoulder_z = 0.5 * (left->translation().z() + right->translation().z());
-  const double seat_z = shoulder_z - kShoulderAboveSeatPerStature * parameters.stature_m;
-  // model_from_torso: origin on the model's vertical axis at seat height; x = -Y, y = X.
-  Eigen::Isometry3d model_from_torso = Eigen::Isometry3d::Identity();
-  model_from_torso.linear() = Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitZ()).matrix();
-  model_from_torso.translation() = Eigen::Vector3d(0, 0, seat_z);
-  const Eigen::Isometry3d torso_from_model = model_from_torso.inverse();
-  parameters.left_shoulder_m = torso_from_model * left->translation();
-  parameters.right_shoulder_m = torso_from_model * right->translation();
-  auto body = std::make_shared<const planner::HumanBody>(parameters);
-  const planner::KinematicTree& tree = body->tree();
-
-  frames.world_from_model = spec.world_from_base;
-  frames.model_from_torso = model_from_torso;
-  frames.world_from_seat = spec.world_from_base * model_from_torso;
-
-  ActorModel actor;
-  actor.human = body;
-  actor.world_from_base = frames.world_from_seat;
-  actor.info.name = spec.name;
-  actor.info.kind = planner::MechanismKind::kHuman;
-  for (int v = 0; v < tree.dof(); ++v)
-    actor.info.variable_names.push_back(tree.joint(tree.jointOfVariable(v)).name);
-  actor.info.swivel_variable = spec.swivel_seat ? body->swivelVariable() : -1;
-
-  // Collision geometry: torso, upper arms, forearms, palms, phalanges; the seat prop rides on
-  // the torso (the swivel chair turns with it).
-  const int torso = body->torsoLink();
-  {
-    LinkGeometrySpec chest;
-    chest.link = torso;
-    chest.mesh = planner::makeCapsuleMesh(spec.name + ".torso", 0.13, 0.42 - 0.13, 8);
-    chest.link_from_mesh = Eigen::Translation3d(0, -0.02, 0.13);
-    actor.links.push_back(chest);
-  }
+  HumanActor human =
+      buildHumanActor(spec, *loaded.model, seat_spec, seat ? seat->model.get() : nullptr);
+  frames.torso_from_model = human.rig.torso_from_model;
+  ActorModel actor = std::move(human.model);
+  actor.self_contacts = std::move(human.allowed_self_contacts);
   if (seat) {
-    // The chair, in its prop frame, on the torso link at swivel 0: it turns with the person.
+    // The chair, in its prop frame, on the torso link at swivel 0.
     LinkGeometrySpec chair;
-    chair.link = torso;
+    chair.link = actor.human->torsoLink();
     chair.mesh = seat->mesh;
-    chair.mesh.name = spec.name + "." + seat_spec->name;
-    chair.link_from_mesh = frames.world_from_seat.inverse() * seat_spec->world_from_prop;
-    actor.links.push_back(chair);
+    chair.mesh.name = spec.name + "/" + seat_spec->name;
+    chair.link_from_mesh = actor.world_from_base.inverse() * seat_spec->world_from_prop;
+    // (Bodies on one link are never checked against each other: the torso sits on the chair.)
+    actor.links.push_back(std::move(chair));
   }
-  for (ArmSide side : {ArmSide::kLeft, ArmSide::kRight}) {
-    const std::string s = sideName(side);
-    if (std::find(spec.arms.begin(), spec.arms.end(), s) == spec.arms.end() && !spec.arms.empty())
-      continue;
-    const std::string prefix = s;
-    const int upper = tree.findLink(prefix + "UpperArm");
-    const int lower = tree.findLink(prefix + "LowerArm");
-    const int hand = body->handLink(side);
-    const auto& arm_parameters = body->arm(side).parameters();
-    actor.links.push_back(downwardCapsule(upper, spec.name + "." + prefix + "UpperArm", 0.045,
-                                          arm_parameters.upper_arm_length_m - 0.045));
-    actor.links.push_back(downwardCapsule(lower, spec.name + "." + prefix + "LowerArm", 0.035,
-                                          arm_parameters.forearm_length_m - 0.035));
-    LinkGeometrySpec palm;
-    palm.link = hand;
-    palm.mesh =
-        planner::makeBoxMesh(spec.name + "." + prefix + "Palm", Eigen::Vector3d(0.025, 0.08, 0.08));
-    palm.link_from_mesh = Eigen::Translation3d(0, 0, -0.04 - 0.01);
-    actor.links.push_back(palm);
-    std::vector<int> contact = {hand};
-    const planner::HandModel& hand_model = body->hand(side);
-    for (const planner::FingerSegment& segment : hand_model.segments()) {
-      const std::string name = hand_model.tree().linkName(segment.link);
-      const int link = tree.findLink(name);
-      actor.links.push_back(
-          downwardCapsule(link, spec.name + "." + name, segment.radius_m, segment.length_m));
-      contact.push_back(link);
-    }
-    planner::PlanArm arm;
-    arm.name = spec.name + "." + s;
-    arm.effector = s + "_hand";
-    arm.arm_variables = body->armVariables(side);
-    arm.finger_variables = body->handVariables(side);
-    arm.effector_link = hand;
-    actor.info.arms.push_back(arm);
-    actor.contact_links.push_back(contact);
-  }
-
-  // Rest: the script's joints, else "arms_out" (upper arms straight out to the sides, elbows
-  // straight, the asset's rest pose) or "arms_down" (hanging).
-  Eigen::VectorXd rest = Eigen::VectorXd::Zero(tree.dof());
-  if (static_cast<int>(spec.rest_joints_rad.size()) == tree.dof()) {
-    rest = Eigen::Map<const Eigen::VectorXd>(spec.rest_joints_rad.data(), tree.dof());
-  } else if (spec.rest != "arms_down") {
-    for (ArmSide side : {ArmSide::kLeft, ArmSide::kRight}) {
-      const std::vector<int>& vars = body->armVariables(side);
-      rest[vars[0]] = 90 * kDeg;  // shoulder yaw: outward
-      rest[vars[1]] = 90 * kDeg;  // elevation: horizontal
-    }
-  }
-  actor.rest_q = tree.clampToLimits(rest);
   return actor;
 }
 
@@ -216,11 +106,21 @@ ActorModel robotActor(const ActorSpec& spec, const LoadedActor& loaded) {
     link.mesh = geometry.mesh;
     actor.links.push_back(link);
   }
-  // Rest: the script's joint values, else the zero configuration ("vertical" for the shipped
-  // arm), clamped into the limits.
+  // Rest, set by joint name: the script's values (one per movable URDF joint, in file order),
+  // else the named configuration's (`home` and joints it does not name: 0).
+  std::map<std::string, double> rest_by_joint = spec.rest_named_joints;
+  if (!spec.rest_joints_rad.empty()) {
+    rest_by_joint.clear();
+    size_t i = 0;
+    for (const UrdfJoint& joint : loaded.robot->joints)
+      if (joint.type != planner::JointType::kFixed && i < spec.rest_joints_rad.size())
+        rest_by_joint[joint.name] = spec.rest_joints_rad[i++];
+  }
   Eigen::VectorXd rest = Eigen::VectorXd::Zero(tree->dof());
-  if (static_cast<int>(spec.rest_joints_rad.size()) == tree->dof())
-    rest = Eigen::Map<const Eigen::VectorXd>(spec.rest_joints_rad.data(), tree->dof());
+  for (int v = 0; v < tree->dof(); ++v) {
+    const auto it = rest_by_joint.find(tree->joint(tree->jointOfVariable(v)).name);
+    if (it != rest_by_joint.end()) rest[v] = it->second;
+  }
   actor.rest_q = tree->clampToLimits(rest);
   return actor;
 }
@@ -230,21 +130,6 @@ const planner::KinematicTree& treeOf(const ActorModel& actor) {
 }
 
 }  // namespace
-
-Eigen::Matrix3d humanHandLinkFromRigHand(const std::string& side) {
-  // Columns: the rig hand's X (thumb side), Y (along the fingers on the left hand, against
-  // them on the right) and Z (back of the hand) in the HumanBody hand link frame.
-  Eigen::Matrix3d r;
-  if (side == "left")
-    r << 0, 0, -1,  //
-        1, 0, 0,    //
-        0, -1, 0;
-  else
-    r << 0, 0, 1,  //
-        1, 0, 0,   //
-        0, 1, 0;
-  return r;
-}
 
 planner::ManipulationProblem buildManipulationProblem(const LoadedShot& loaded) {
   const Shot& shot = loaded.shot;
@@ -291,18 +176,9 @@ planner::ManipulationProblem buildManipulationProblem(const LoadedShot& loaded) 
     object.mesh = loaded.objects[o].mesh;
     object.world_from_object = loaded.objects[o].world_from_object;
     object.support = spec.support;
+    // Hand grasps are written for the rig's hand-bone frames, which are the human's effector
+    // links (HumanBody::effectorLink): they are used as given.
     object.grasps = loaded.objects[o].grasps;
-    // Hand grasps are written for the rig's hand-bone frames: re-express them for the hand
-    // links of the HumanBody trees.
-    for (planner::Grasp& grasp : object.grasps.grasps)
-      for (planner::GraspEffector& effector : grasp.effectors) {
-        if (effector.effector != "left_hand" && effector.effector != "right_hand") continue;
-        Eigen::Isometry3d rig_from_link = Eigen::Isometry3d::Identity();
-        rig_from_link.linear() =
-            humanHandLinkFromRigHand(effector.effector == "left_hand" ? "left" : "right")
-                .transpose();
-        effector.object_from_effector = effector.object_from_effector * rig_from_link;
-      }
     problem.objects.push_back(std::move(object));
   }
 
@@ -334,19 +210,17 @@ planner::ManipulationProblem buildManipulationProblem(const LoadedShot& loaded) 
                                            "' has no bone '" + spec.bone + "'");
         const HumanFrames& frames = human_frames[a];
         if (spec.bone == "leftHand" || spec.bone == "rightHand") {
-          const std::string side = spec.bone == "leftHand" ? "left" : "right";
-          site.link =
-              problem.actors[a].human->handLink(side == "left" ? ArmSide::kLeft : ArmSide::kRight);
-          Eigen::Isometry3d link_from_rig = Eigen::Isometry3d::Identity();
-          link_from_rig.linear() = humanHandLinkFromRigHand(side);
-          site.parent_from_site = link_from_rig * spec.offset;
+          // The hand bone's frame is the effector link's frame.
+          site.link = problem.actors[a].human->effectorLink(spec.bone == "leftHand"
+                                                                ? ArmSide::kLeft
+                                                                : ArmSide::kRight);
+          site.parent_from_site = spec.offset;
         } else {
           site.link = problem.actors[a].human->torsoLink();
           // Rest bone frames have the model's axes (human.rig.yaml), so only its origin counts.
           Eigen::Isometry3d model_from_bone_axes = Eigen::Isometry3d::Identity();
           model_from_bone_axes.translation() = model_from_bone->translation();
-          site.parent_from_site =
-              frames.model_from_torso.inverse() * model_from_bone_axes * spec.offset;
+          site.parent_from_site = frames.torso_from_model * model_from_bone_axes * spec.offset;
         }
       }
     } else if (!spec.prop.empty()) {

@@ -66,6 +66,8 @@ ManipulationScene::ManipulationScene(const ManipulationProblem& problem, int obj
     ArmSpec arm{actor.info.name, sharedTree(actor), actor.world_from_base, actor.links};
     for (LinkGeometrySpec& link : arm.links)
       link.mesh.name = actor.info.name + "." + link.mesh.name;
+    for (const auto& [a, b] : actor.self_contacts)
+      spec.always_allowed.emplace_back(actor.info.name + "." + a, actor.info.name + "." + b);
     // The links of one hand (or gripper) never collide with each other: their postures are
     // fixed by the grasp set and checked where grasps are made (docs/grasp-sets.md).
     for (const PlanArm& plan_arm : actor.info.arms) {

@@ -30,6 +30,9 @@ struct ActorModel {
   // Per arm (PlanMechanism::arms order): links that may touch an object this arm holds
   // (palm and phalanges of a hand, the gripper's fingers).
   std::vector<std::vector<int>> contact_links;
+  // Pairs of this actor's link bodies (LinkGeometrySpec mesh names) never checked against each
+  // other: neighbours in the skeleton, or bodies that already touch at the rest pose.
+  std::vector<std::pair<std::string, std::string>> self_contacts;
 };
 
 // A static prop as an obstacle; a support when it has a top.

@@ -410,5 +410,38 @@ TEST(HumanModel, MechanismRestAndContactLinks) {
   }
 }
 
+TEST(HumanModel, ExplicitRestAnglesTurnTheRigsDofs) {
+  // `rest: [...]`: 7 rig DOF angles per arm of `arms` (docs/task-scripts.md). All zeros is the
+  // asset's rest pose (clamped into the planner's limits, like arms_out); the right upper arm's
+  // abduction by -90 deg (human.rig.yaml: rightUpperArm abduction about the model's -X) lowers
+  // the straight arm from -Y to hanging down from the shoulder at (-0.025, -0.185, 1.06): the
+  // elbow 0.3255 m and the wrist 0.581 m below it; the left arm stays out.
+  Scene s = shippedScene();
+  s.actor.rest_joints_rad.assign(14, 0.0);
+  const HumanActor zero = build(s, true);
+  const planner::KinematicTree& zero_tree = zero.model.human->tree();
+  EXPECT_LT((zero.model.rest_q - zero_tree.clampToLimits(zero.rig.bind_q)).norm(), 1e-9);
+  s.actor.rest_joints_rad[7 + 1] = -90 * kDeg;  // arms: [left, right]; right abduction
+  const HumanActor bent = build(s, true);
+  const planner::KinematicTree& tree = bent.model.human->tree();
+  auto at = [&](const std::string& link) -> Vector3d {
+    return (bent.model.world_from_base * tree.linkPose(bent.model.rest_q, tree.findLink(link)))
+        .translation();
+  };
+  EXPECT_LT((at("rightLowerArm") - Vector3d(-0.025, -0.185, 1.06 - 0.3255)).norm(), 1e-6)
+      << at("rightLowerArm").transpose();
+  EXPECT_LT((at("rightHandBone") - Vector3d(-0.025, -0.185, 1.06 - 0.581)).norm(), 1e-6)
+      << at("rightHandBone").transpose();
+  EXPECT_LT((at("leftHandBone") - Vector3d(-0.025, 0.766, 1.06)).norm(), 1e-6);
+  // The wrong count names what is expected.
+  s.actor.rest_joints_rad.resize(11);
+  try {
+    build(s, true);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("7 per arm"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace intent::app

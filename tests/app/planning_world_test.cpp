@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "app/human_model.hpp"
 #include "app/task_script.hpp"
 
 namespace intent::app {
@@ -84,42 +85,38 @@ TEST(PlanningWorld, GlassesOnHeadScene) {
   EXPECT_EQ(problem.tasks[0].object, 0);
 }
 
-TEST(PlanningWorld, HandAxesMatchTheRig) {
-  // human.rig.yaml `hands`: finger_dir (0, +-1, 0) and palm_normal (0, 0, -1) in the hand-bone
-  // frame; docs/kinematics.md: the hand link has fingers along -z, palm -x (right) / +x (left),
-  // thumb +y; the rig's thumb side is its +X (the person faces +X, palms down).
-  for (const std::string side : {"left", "right"}) {
-    const Eigen::Matrix3d link_from_rig = humanHandLinkFromRigHand(side);
-    EXPECT_NEAR(link_from_rig.determinant(), 1.0, 1e-12);
-    const Eigen::Vector3d fingers(0, side == "left" ? 1 : -1, 0);
-    EXPECT_LT((link_from_rig * fingers - Eigen::Vector3d(0, 0, -1)).norm(), 1e-12) << side;
-    EXPECT_LT(
-        (link_from_rig * Eigen::Vector3d(0, 0, -1) - Eigen::Vector3d(side == "left" ? 1 : -1, 0, 0))
-            .norm(),
-        1e-12)
-        << side;
-    EXPECT_LT((link_from_rig * Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitY()).norm(), 1e-12);
-  }
-}
-
-TEST(PlanningWorld, GraspsAreExpressedForTheEffectorLinks) {
+TEST(PlanningWorld, TheHumanIsTheSkinnedAssetsSkeleton) {
+  // The planner's human is buildHumanActor's (the rig app::bind poses for the renderer): at the
+  // rest configuration every effector link sits exactly on its hand bone's rest frame (the
+  // grasp files' frame: origin at the bone's head, the model's axes), so grasps are used as
+  // given. human.rig.yaml: rightHand head (-0.025, -0.766, 1.06), leftHand (-0.025, 0.766, 1.06).
   const LoadedShot loaded = load("glasses_on_head.yaml");
   const planner::ManipulationProblem problem = buildManipulationProblem(loaded);
+  const planner::ActorModel& human = problem.actors[0];
+  const planner::KinematicTree& tree = treeOf(human);
+  const HumanActor asset = buildHumanActor(loaded.shot.actors[0], *loaded.actors[0].model,
+                                           &loaded.shot.props[1], loaded.props[1].model.get());
+  EXPECT_EQ(tree.dof(), asset.model.human->tree().dof());
+  // rest: arms_out = the rest pose, within the planner's joint limits (its 90 deg humeral
+  // rotation is clamped to the 70 deg limit: the straight arm turns about its own axis).
+  EXPECT_LT((human.rest_q - tree.clampToLimits(asset.rig.bind_q)).norm(), 1e-12);
+  for (const ArmSide side : {ArmSide::kRight, ArmSide::kLeft}) {
+    const Eigen::Isometry3d world_from_effector =
+        human.world_from_base * tree.linkPose(asset.rig.bind_q, human.human->effectorLink(side));
+    const double y = side == ArmSide::kRight ? -0.766 : 0.766;
+    EXPECT_LT((world_from_effector.translation() - Eigen::Vector3d(-0.025, y, 1.06)).norm(), 1e-5)
+        << world_from_effector.translation().transpose();
+    EXPECT_LT((world_from_effector.linear() - Eigen::Matrix3d::Identity()).norm(), 1e-6);
+  }
+  // The grasps are the file's, untouched.
   const planner::Grasp& file_grasp = loaded.objects[0].grasps.grasps[0];
   const planner::Grasp& grasp = problem.objects[0].grasps.grasps[0];
-  ASSERT_EQ(grasp.effectors.size(), 1u);
-  // Same wrist point (both frames sit at the wrist), fingers of the rig frame along the link's
-  // -z.
-  EXPECT_LT((grasp.effectors[0].object_from_effector.translation() -
-             file_grasp.effectors[0].object_from_effector.translation())
-                .norm(),
-            1e-12);
-  const std::string side = grasp.effectors[0].effector == "left_hand" ? "left" : "right";
-  const Eigen::Vector3d rig_fingers(0, side == "left" ? 1 : -1, 0);
-  EXPECT_LT((file_grasp.effectors[0].object_from_effector.rotation() * rig_fingers -
-             grasp.effectors[0].object_from_effector.rotation() * Eigen::Vector3d(0, 0, -1))
-                .norm(),
-            1e-12);
+  ASSERT_EQ(grasp.effectors.size(), file_grasp.effectors.size());
+  EXPECT_TRUE(grasp.effectors[0].object_from_effector.isApprox(
+      file_grasp.effectors[0].object_from_effector, 1e-15));
+  // The collision bodies are the rig's capsules, and its self-contact pairs reach the scene.
+  EXPECT_FALSE(human.self_contacts.empty());
+  EXPECT_EQ(human.self_contacts.size(), asset.allowed_self_contacts.size());
 }
 
 TEST(PlanningWorld, ChessBoxRobot) {
