@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <charconv>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -13,6 +14,7 @@
 #include "app/export_command.hpp"
 #include "app/plan_command.hpp"
 #include "app/render_shot.hpp"
+#include "app/shot_motion.hpp"
 #include "app/synthetic_animation.hpp"
 #include "app/task_script.hpp"
 #include "engine/assets/data_directory.hpp"
@@ -54,12 +56,15 @@ const char* const kCheckHelp =
     "On success prints a one-line summary (exit 0); --verbose lists every entry and task.\n";
 
 const char* const kRenderHelp =
-    "usage: intent render TASK.yaml -o DIR [--frames A-B] [--size WxH] [--fps N]\n"
-    "                     [--quality preview|final] [--resume] [--video FILE.mp4]\n"
-    "                     [--contact-sheet FILE.png] [--synthetic SECONDS] [-q] [-v]\n"
+    "usage: intent render TASK.yaml -o DIR [--plan plan.json] [--frames A-B] [--size WxH]\n"
+    "                     [--fps N] [--quality preview|final] [--resume] [--video FILE.mp4]\n"
+    "                     [--contact-sheet FILE.png] [--seed N] [--time-limit SECONDS]\n"
+    "                     [--rest | --synthetic SECONDS] [-q] [-v]\n"
     "\n"
-    "Validates TASK.yaml as 'intent check' does, then renders its frames to\n"
-    "DIR/<name>.####.png (each file written atomically). On invalid input nothing is created.\n"
+    "Plans TASK.yaml (or reads --plan), times the motion at the script's fps, binds it to\n"
+    "the rigs - the same animation 'intent export' writes - and renders every frame of the\n"
+    "shot to DIR/<name>.####.png (each file written atomically). On invalid input nothing is\n"
+    "created (exit 2); when the task has no solution nothing is created (exit 1).\n"
     "\n"
     "  -o, --output DIR        the folder for the frames (created if missing); may be left\n"
     "                          out when --video or --contact-sheet is given\n"
@@ -72,9 +77,14 @@ const char* const kRenderHelp =
     "  --resume                keep frames already complete in DIR, render the rest\n"
     "  --video FILE.mp4        also encode the frames as H.264 (ffmpeg, yuv420p, the fps)\n"
     "  --contact-sheet FILE    also write a grid of 12 evenly spaced, numbered frames\n"
-    "  --synthetic SECONDS     animate a synthetic rehearsal motion of that length (arms,\n"
-    "                          fingers, chair, robot joints, objects) instead of the rest\n"
-    "                          pose: tests the render path until plans are rendered\n";
+    "  --plan FILE             a plan.json from 'intent plan' of this script, instead of\n"
+    "                          planning (what a render farm's chunks share)\n"
+    "  --seed N                planning seed (default 1)\n"
+    "  --time-limit S          planning time limit in seconds (default 60)\n"
+    "  --rest                  render the scene at rest, without planning (one frame)\n"
+    "  --synthetic SECONDS     render a synthetic rehearsal motion of that length (arms,\n"
+    "                          fingers, chair, robot joints, objects) instead of the plan:\n"
+    "                          tests the render path on scenes that do not plan\n";
 
 // A usage error: "intent: error: ..." plus the command's help pointer, exit 2.
 [[noreturn]] void usageError(const std::string& message) {
@@ -210,10 +220,12 @@ void checkOutputFolder(const fs::path& output) {
 ExitCode runRender(const std::vector<std::string>& all_args, Console& console) {
   // --resume is the render command's one flag; the rest take values.
   std::vector<std::string> rest;
-  bool resume = false;
+  bool resume = false, at_rest = false;
   for (const std::string& arg : all_args) {
     if (arg == "--resume")
       resume = true;
+    else if (arg == "--rest")
+      at_rest = true;
     else
       rest.push_back(arg);
   }
@@ -226,7 +238,10 @@ ExitCode runRender(const std::vector<std::string>& all_args, Console& console) {
                                          {"--quality", "--quality"},
                                          {"--video", "--video"},
                                          {"--contact-sheet", "--contact-sheet"},
-                                         {"--synthetic", "--synthetic"}});
+                                         {"--synthetic", "--synthetic"},
+                                         {"--plan", "--plan"},
+                                         {"--seed", "--seed"},
+                                         {"--time-limit", "--time-limit"}});
   if (args.help) {
     console.result(kRenderHelp);
     return ExitCode::kSuccess;
@@ -296,6 +311,34 @@ ExitCode runRender(const std::vector<std::string>& all_args, Console& console) {
                  "' must be a duration in seconds, above 0 and at most 3600");
     synthetic_s = seconds;
   }
+  ShotMotionRequest motion_request;
+  motion_request.script = script;
+  motion_request.fps = fps;
+  if (args.values.count("--plan")) {
+    motion_request.plan_file = args.values.at("--plan");
+    std::error_code ec;
+    if (!fs::is_regular_file(motion_request.plan_file, ec))
+      usageError("--plan '" + motion_request.plan_file.string() + "' is not a file");
+  }
+  if (args.values.count("--seed")) {
+    const std::string& text = args.values.at("--seed");
+    const auto [end, ec] =
+        std::from_chars(text.data(), text.data() + text.size(), motion_request.seed);
+    if (text.empty() || ec != std::errc() || end != text.data() + text.size())
+      usageError("--seed '" + text + "' must be a whole number from 0 to 2^64-1");
+  }
+  if (args.values.count("--time-limit")) {
+    const std::string& text = args.values.at("--time-limit");
+    char* end = nullptr;
+    const double limit = std::strtod(text.c_str(), &end);
+    if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(limit) ||
+        limit <= 0 || limit > 86400)
+      usageError("--time-limit '" + text +
+                 "' must be a number of seconds above 0 and at most 86400");
+    motion_request.time_limit_s = limit;
+  }
+  if (int(at_rest) + int(synthetic_s.has_value()) + int(args.values.count("--plan")) > 1)
+    usageError("--rest, --synthetic and --plan each choose the motion: give one of them");
   for (const fs::path& file : {request.video, request.contact_sheet}) {
     std::error_code ec;
     const fs::path folder = fs::absolute(file, ec).parent_path();
@@ -305,13 +348,31 @@ ExitCode runRender(const std::vector<std::string>& all_args, Console& console) {
   }
   if (!request.output_dir.empty()) checkOutputFolder(request.output_dir);
 
-  Shot shot = compileAndReport(script, console);
-  if (fps) shot.fps = *fps;
-  // The seam: the planned, timed and bound animation goes here once the planner exists.
-  const ShotScene scene = loadShotScene(shot);
-  const engine::Animation animation = synthetic_s
-                                          ? syntheticAnimation(shot, scene, *synthetic_s, shot.fps)
-                                          : stillAnimation(shot.fps);
+  // The motion: planned (or read), timed and bound - what 'intent export' writes - unless a
+  // rehearsal motion or the rest pose is asked for.
+  Shot shot;
+  ShotScene scene;
+  engine::Animation animation;
+  if (at_rest || synthetic_s) {
+    shot = compileAndReport(script, console);
+    if (fps) shot.fps = *fps;
+    scene = loadShotScene(shot);
+    animation = synthetic_s ? syntheticAnimation(shot, scene, *synthetic_s, shot.fps)
+                            : stillAnimation(shot.fps);
+  } else {
+    ShotMotion shot_motion = buildShotMotion(
+        motion_request, [&](const std::string& stage) { console.detail("intent: " + stage); });
+    if (!shot_motion.plan.status.ok()) {
+      console.error(script.string() + ": error: no solution: " + shot_motion.plan.status.message);
+      return exitCodeFor(shot_motion.plan.status.code);
+    }
+    shot = std::move(shot_motion.loaded.shot);
+    scene = std::move(shot_motion.scene);
+    animation = std::move(shot_motion.animation);
+    console.detail("intent: " + std::to_string(animation.frame_count) + " frames (" +
+                   std::to_string(shot_motion.motion.duration_s) + " s of motion at " +
+                   std::to_string(static_cast<int>(shot.fps)) + " fps)");
+  }
   const int last = request.last_frame == 0
                        ? (animation.tracks.empty() ? request.first_frame : animation.frame_count)
                        : request.last_frame;

@@ -8,15 +8,9 @@
 
 #include "app/diagnostic.hpp"
 #include "app/did_you_mean.hpp"
-#include "app/loaded_shot.hpp"
-#include "app/plan_command.hpp"
-#include "app/plan_json.hpp"
-#include "app/planning_world.hpp"
-#include "app/shot_scene.hpp"
-#include "app/task_script.hpp"
+#include "app/shot_motion.hpp"
 #include "engine/export/bvh_writer.hpp"
 #include "engine/export/gltf_writer.hpp"
-#include "planner/motion/timed_plan.hpp"
 
 namespace intent::app {
 
@@ -133,71 +127,6 @@ ExportRequest parseExportArguments(const std::vector<std::string>& args) {
   return request;
 }
 
-Eigen::Affine3f toFloat(const Eigen::Isometry3d& pose) {
-  return Eigen::Affine3f(pose.matrix().cast<float>());
-}
-
-engine::TransformSample sampleOf(const Eigen::Isometry3d& pose) {
-  engine::TransformSample s;
-  s.translation = pose.translation().cast<float>();
-  s.rotation = Eigen::Quaternionf(pose.linear().cast<float>()).normalized();
-  return s;
-}
-
-// The Motion as an Animation of the instances the planner moves directly: every object's
-// placement and every robot link's placement by forward kinematics. The human skeleton's
-// bones are bound by app::bind (issue 11's binding part, not in this version): until then
-// the human stays at its rest pose in the export.
-engine::Animation bindObjectsAndRobots(const planner::ManipulationPlan& plan,
-                                       const planner::Motion& motion, const ShotScene& scene) {
-  engine::Animation animation;
-  animation.fps = motion.fps;
-  animation.frame_count = motion.frameCount();
-  for (size_t o = 0; o < plan.objects.size(); ++o) {
-    const int instance = scene.find(plan.objects[o]);
-    if (instance < 0) continue;
-    engine::AnimationTrack track{instance, -1, {}};
-    for (const planner::PlanWaypoint& w : motion.samples)
-      track.samples.push_back(sampleOf(w.world_from_object[o]));
-    animation.tracks.push_back(std::move(track));
-  }
-  for (const RobotInstances& robot : scene.robots) {
-    int mechanism = -1;
-    for (size_t m = 0; m < plan.mechanisms.size(); ++m)
-      if (plan.mechanisms[m].name == robot.actor) mechanism = static_cast<int>(m);
-    if (mechanism < 0) continue;
-    std::vector<engine::AnimationTrack> tracks;
-    for (const RobotInstances::Visual& visual : robot.visuals)
-      tracks.push_back({visual.instance, -1, {}});
-    std::vector<Eigen::Isometry3d> world_from_link;
-    for (const planner::PlanWaypoint& w : motion.samples) {
-      const Eigen::VectorXd& q = w.mechanism_q[static_cast<size_t>(mechanism)];
-      if (q.size() != robot.tree.dof()) return animation;
-      robot.tree.forwardKinematics(q, world_from_link, robot.world_from_base);
-      for (size_t v = 0; v < robot.visuals.size(); ++v)
-        tracks[v].samples.push_back(
-            sampleOf(world_from_link[static_cast<size_t>(robot.visuals[v].link)] *
-                     robot.visuals[v].link_from_visual));
-    }
-    for (auto& t : tracks) animation.tracks.push_back(std::move(t));
-  }
-  for (const planner::TimedEvent& timed : motion.events) {
-    engine::AnimationEvent event;
-    event.kind = timed.event.kind == planner::PlanEvent::Kind::kGrasp
-                     ? engine::AnimationEvent::Kind::kGrasp
-                     : engine::AnimationEvent::Kind::kRelease;
-    event.frame = std::min(timed.frame, std::max(1, animation.frame_count));
-    event.object_instance = scene.find(plan.objects.at(static_cast<size_t>(timed.event.object)));
-    const planner::PlanMechanism& mechanism =
-        plan.mechanisms.at(static_cast<size_t>(timed.event.arm.mechanism));
-    event.parent_instance = scene.find(mechanism.name);
-    event.effector = mechanism.arms.at(static_cast<size_t>(timed.event.arm.arm)).effector;
-    event.parent_from_object = toFloat(timed.event.effector_from_object);
-    if (event.object_instance >= 0) animation.events.push_back(event);
-  }
-  return animation;
-}
-
 }  // namespace
 
 ExitCode runExportCommand(const std::vector<std::string>& args, Console& console) {
@@ -206,37 +135,27 @@ ExitCode runExportCommand(const std::vector<std::string>& args, Console& console
     console.result(kExportHelp);
     return ExitCode::kSuccess;
   }
-  // The plan: read back, or planned now. Every input error surfaces before anything is written.
-  console.detail("intent: compiling " + request.script.string());
-  planner::ManipulationPlan plan;
-  planner::ManipulationProblem problem;
-  Shot shot;
-  if (!request.plan.empty()) {
-    shot = compileTaskScript(request.script);
-    const LoadedShot loaded = loadShot(shot);
-    problem = buildManipulationProblem(loaded);
-    plan = readPlanJson(request.plan).plan;
-  } else {
-    PlannedShot planned =
-        planShot(request.script, request.seed, request.time_limit_s,
-                 [&](const std::string& stage) { console.detail("intent: " + stage); });
-    shot = planned.loaded.shot;
-    problem = std::move(planned.problem);
-    plan = std::move(planned.plan);
+  // The plan (read back, or planned now), timed and bound: the Animation `intent render`
+  // draws. Every input error surfaces before anything is written.
+  ShotMotionRequest motion_request;
+  motion_request.script = request.script;
+  motion_request.plan_file = request.plan;
+  motion_request.seed = request.seed;
+  motion_request.time_limit_s = request.time_limit_s;
+  const ShotMotion shot_motion = buildShotMotion(
+      motion_request, [&](const std::string& stage) { console.detail("intent: " + stage); });
+  const Shot& shot = shot_motion.loaded.shot;
+  if (!shot_motion.plan.status.ok()) {
+    console.error(request.script.string() + ": error: no solution: " +
+                  shot_motion.plan.status.message);
+    return exitCodeFor(shot_motion.plan.status.code);
   }
-  if (!plan.status.ok()) {
-    console.error(request.script.string() + ": error: no solution: " + plan.status.message);
-    return exitCodeFor(plan.status.code);
-  }
-  const ShotScene scene = loadShotScene(shot);
-  planner::TimingSettings timing;
-  timing.fps = shot.fps;
-  const planner::Motion motion = planner::timePlan(plan, problem, timing);
-  const engine::Animation animation = bindObjectsAndRobots(plan, motion, scene);
-  console.detail("intent: " + std::to_string(motion.frameCount()) + " frames at " +
-                 std::to_string(static_cast<int>(shot.fps)) +
-                 " fps; the human skeleton is not yet bound "
-                 "(app::bind), it stays at rest");
+  const ShotScene& scene = shot_motion.scene;
+  const engine::Animation& animation = shot_motion.animation;
+  console.detail("intent: " + std::to_string(animation.frame_count) + " frames at " +
+                 std::to_string(static_cast<int>(shot.fps)) + " fps, " +
+                 std::to_string(animation.tracks.size()) + " tracks, " +
+                 std::to_string(animation.events.size()) + " grasp/release events");
 
   std::string extension = request.output.extension().string();
   std::transform(extension.begin(), extension.end(), extension.begin(),

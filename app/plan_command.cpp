@@ -166,8 +166,11 @@ PlannedShot planShot(const fs::path& script, std::uint64_t seed, double time_lim
     stage("time");
     planner::TimingSettings timing;
     timing.fps = planned.loaded.shot.fps;
+    // The objects' Fitts widths, as timePlan(plan, problem, ...) takes them for render/export.
+    timing.object_width_m = planner::objectWidths(planned.problem);
     const planner::TimedPlan timed(planned.plan, planner::kinematicsOf(planned.problem), timing);
     planned.timing = timed.segments();
+    planned.events = timed.events(timing.fps);
   }
   return planned;
 }
@@ -206,6 +209,7 @@ ExitCode runPlanCommand(const std::vector<std::string>& args, Console& console) 
   PlanJsonOptions options;
   options.shot = planned.loaded.shot.name;
   options.timing = planned.timing;
+  options.events = planned.events;
   options.planning_times = request.planning_times;
   writePlanJson(request.output, plan, options);
   const double wall =

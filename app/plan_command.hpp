@@ -26,6 +26,7 @@ struct PlannedShot {
   planner::ManipulationProblem problem;
   planner::ManipulationPlan plan;
   std::vector<planner::TimedSegment> timing;  // the segments on the shot's clock (success only)
+  std::vector<planner::TimedEvent> events;    // grasps/releases on that clock, at its fps
 };
 
 // Compiles `script`, loads it, builds the problem and plans it with `seed` within

@@ -279,6 +279,13 @@ std::string planToJson(const ManipulationPlan& plan, const PlanJsonOptions& opti
     event["effector_index"] = arm["effector_index"];
     event["grasp_id"] = e.grasp_id;
     event["effector_from_object"] = poseJson(e.effector_from_object);
+    for (const planner::TimedEvent& t : options.events)
+      if (t.event.segment == e.segment && t.event.object == e.object &&
+          t.event.kind == e.kind && t.event.arm.mechanism == e.arm.mechanism &&
+          t.event.arm.arm == e.arm.arm) {
+        event["time_s"] = t.time_s;
+        event["frame"] = t.frame;
+      }
     events.push_back(event);
   }
   root["events"] = events;
@@ -470,6 +477,13 @@ PlanJsonFile planFromJson(const std::string& text, const std::string& file) {
         static_cast<int>(r.integer(r.field(value, where, "grasp_id"), where + "/grasp_id"));
     event.effector_from_object =
         r.pose(r.field(value, where, "effector_from_object"), where + "/effector_from_object");
+    if (const Json* time = r.optionalField(value, "time_s")) {
+      planner::TimedEvent timed;
+      timed.event = event;
+      timed.time_s = r.number(*time, where + "/time_s");
+      timed.frame = static_cast<int>(r.integer(r.field(value, where, "frame"), where + "/frame"));
+      out.options.events.push_back(timed);
+    }
     plan.events.push_back(event);
   }
 

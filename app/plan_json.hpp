@@ -19,6 +19,8 @@ namespace intent::app {
 struct PlanJsonOptions {
   std::string shot;                           // the task script's name (Shot::name)
   std::vector<planner::TimedSegment> timing;  // per segment start/duration; empty = untimed
+  // Grasps and releases on the clock (time_s and frame per plan event); empty = untimed.
+  std::vector<planner::TimedEvent> events;
   bool planning_times = false;                // write PlanStats' wall-clock times [s]
 };
 

@@ -2,10 +2,10 @@
 // Renders a compiled shot's frames (the `intent render` command's work): PNG frames, an
 // H.264 video and a contact sheet, from the shot's engine::Animation.
 //
-// The seam for the pipeline: renderShot takes the Animation from its caller. The CLI passes the
-// one bound from the plan (plan -> time -> bind) once that exists, `--synthetic SECONDS`'s
-// rehearsal motion (app/synthetic_animation.hpp) before, or stillAnimation() - the scene at
-// rest - when there is neither.
+// renderShot takes the Animation from its caller. `intent render` passes the one bound from the
+// plan (app/shot_motion.hpp: plan or --plan, time, bind - what `intent export` writes), or
+// `--synthetic SECONDS`'s rehearsal motion (app/synthetic_animation.hpp), or stillAnimation()
+// - the scene at rest - for `--rest`.
 
 #include <filesystem>
 #include <functional>

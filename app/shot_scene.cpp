@@ -1,7 +1,10 @@
 #include "app/shot_scene.hpp"
 
 #include <algorithm>
+#include <functional>
 #include <map>
+#include <optional>
+#include <stdexcept>
 
 #include "app/urdf.hpp"
 #include "engine/assets/primitives.hpp"
@@ -61,8 +64,8 @@ engine::Model visualModel(const UrdfGeometry& geometry, const ActorSpec& actor) 
 // Every visual of a URDF robot, placed by forward kinematics at its rest configuration:
 // the script's explicit joint values, else the zero configuration (the shipped arm's
 // "vertical" non-obstructive pose), clamped into the joint limits.
-void appendRobotLinks(const ActorSpec& actor, ShotScene& scene) {
-  const UrdfRobot robot = parseUrdfFile(actor.urdf.string());
+void appendRobotLinks(const ActorSpec& actor, ShotScene& scene, const UrdfRobot* parsed = nullptr) {
+  const UrdfRobot robot = parsed ? *parsed : parseUrdfFile(actor.urdf.string());
   RobotInstances links{actor.name, toKinematicTree(robot), {}, actor.world_from_base, {}};
   const planner::KinematicTree& tree = links.tree;
   Eigen::VectorXd q = Eigen::VectorXd::Zero(tree.dof());
@@ -105,14 +108,24 @@ int ShotScene::find(const std::string& name) const {
   return -1;
 }
 
-ShotScene loadShotScene(const Shot& shot) {
+namespace {
+
+// Where the scene's models and object placements come from: files (read here) or a LoadedShot.
+struct SceneSources {
+  std::function<engine::Model(size_t)> prop, actor, object;       // by index into the Shot's lists
+  std::function<std::optional<Eigen::Affine3f>(size_t)> resolved;  // an object's resolved pose
+  std::function<const UrdfRobot*(size_t)> robot;                   // an actor's parsed URDF
+};
+
+ShotScene buildScene(const Shot& shot, const SceneSources& sources) {
   ShotScene scene;
   std::map<std::string, float> prop_top_world;  // prop name -> world z of its top
-  for (const PropSpec& prop : shot.props) {
+  for (size_t i = 0; i < shot.props.size(); ++i) {
+    const PropSpec& prop = shot.props[i];
     struct {
       engine::Model model;
       Eigen::Affine3f world_from_model;
-    } p{loadOrReport(prop.asset, prop.where), toFloat(prop.world_from_prop)};
+    } p{sources.prop(i), toFloat(prop.world_from_prop)};
     const auto bounds = engine::modelBounds(p.model, engine::Pose(p.model).worldTransforms());
     float top = -1e30f;
     for (int c = 0; c < 8; ++c)
@@ -122,20 +135,22 @@ ShotScene loadShotScene(const Shot& shot) {
     prop_top_world[prop.name] = top;
     add(scene, prop.name, std::move(p.model), p.world_from_model);
   }
-  for (const ActorSpec& actor : shot.actors) {
+  for (size_t i = 0; i < shot.actors.size(); ++i) {
+    const ActorSpec& actor = shot.actors[i];
     // Humanoids stand in their asset's rest pose, robots in their rest configuration, until
     // an animation poses them.
-    if (!actor.asset.empty())
-      add(scene, actor.name, loadOrReport(actor.asset, actor.where),
-          toFloat(actor.world_from_base));
-    if (!actor.urdf.empty()) appendRobotLinks(actor, scene);
+    if (!actor.asset.empty()) add(scene, actor.name, sources.actor(i), toFloat(actor.world_from_base));
+    if (!actor.urdf.empty()) appendRobotLinks(actor, scene, sources.robot(i));
   }
-  for (const ObjectSpec& object : shot.objects) {
+  for (size_t i = 0; i < shot.objects.size(); ++i) {
+    const ObjectSpec& object = shot.objects[i];
     struct {
       engine::Model model;
       Eigen::Affine3f world_from_model;
-    } p{loadOrReport(object.asset, object.where), toFloat(object.world_from_object)};
-    if (!object.support_height_known) {
+    } p{sources.object(i), toFloat(object.world_from_object)};
+    if (const std::optional<Eigen::Affine3f> resolved = sources.resolved(i)) {
+      p.world_from_model = *resolved;
+    } else if (!object.support_height_known) {
       // Rest the object's lowest point on the support's top.
       const auto it = prop_top_world.find(object.support);
       if (it == prop_top_world.end())
@@ -152,6 +167,43 @@ ShotScene loadShotScene(const Shot& shot) {
     add(scene, object.name, std::move(p.model), p.world_from_model);
   }
   return scene;
+}
+
+}  // namespace
+
+ShotScene loadShotScene(const Shot& shot) {
+  SceneSources sources;
+  sources.prop = [&](size_t i) { return loadOrReport(shot.props[i].asset, shot.props[i].where); };
+  sources.actor = [&](size_t i) { return loadOrReport(shot.actors[i].asset, shot.actors[i].where); };
+  sources.object = [&](size_t i) {
+    return loadOrReport(shot.objects[i].asset, shot.objects[i].where);
+  };
+  sources.resolved = [](size_t) { return std::optional<Eigen::Affine3f>(); };
+  sources.robot = [](size_t) -> const UrdfRobot* { return nullptr; };
+  return buildScene(shot, sources);
+}
+
+ShotScene loadShotScene(const LoadedShot& loaded) {
+  const auto copy = [](const std::shared_ptr<const engine::Model>& model, const std::string& what) {
+    if (!model) throw std::logic_error("loadShotScene: the loaded shot has no model for " + what);
+    return *model;
+  };
+  SceneSources sources;
+  sources.prop = [&](size_t i) { return copy(loaded.props.at(i).model, loaded.shot.props[i].name); };
+  sources.actor = [&](size_t i) {
+    return copy(loaded.actors.at(i).model, loaded.shot.actors[i].name);
+  };
+  sources.object = [&](size_t i) {
+    return copy(loaded.objects.at(i).model, loaded.shot.objects[i].name);
+  };
+  // The pose the planner starts from (the LoadedShot lifted it onto its support).
+  sources.resolved = [&](size_t i) {
+    return std::optional<Eigen::Affine3f>(toFloat(loaded.objects.at(i).world_from_object));
+  };
+  sources.robot = [&](size_t i) -> const UrdfRobot* {
+    return loaded.actors.at(i).robot ? &*loaded.actors.at(i).robot : nullptr;
+  };
+  return buildScene(loaded.shot, sources);
 }
 
 }  // namespace intent::app

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "app/loaded_shot.hpp"
 #include "app/shot.hpp"
 #include "engine/animation/animation.hpp"
 #include "engine/assets/model.hpp"
@@ -45,5 +46,11 @@ struct ShotScene {
 // into the limits), objects on their support (lifted onto the prop's top when the script left
 // the height open).
 ShotScene loadShotScene(const Shot& shot);
+
+// The same scene over assets already loaded (issue 13: each asset is read once per run): the
+// LoadedShot's models (copied), its parsed URDFs, and its objects at their resolved initial
+// poses - the poses the planner starts from. Only robot link visuals are read here (the
+// LoadedShot holds their collision meshes, not their visuals).
+ShotScene loadShotScene(const LoadedShot& loaded);
 
 }  // namespace intent::app

@@ -5,6 +5,8 @@
 #include <map>
 #include <numbers>
 
+#include "app/bind.hpp"
+
 namespace intent::app {
 namespace {
 
@@ -32,16 +34,6 @@ std::vector<BoneMotion> humanMotions() {
         motions.push_back(
             {std::string(side) + finger + joint, {-1, 0, 0}, (joint[0] == 'I' ? 70 : 55) * kDeg});
   return motions;
-}
-
-engine::TransformSample sampleOf(const Eigen::Affine3f& transform) {
-  engine::TransformSample sample;
-  sample.translation = transform.translation();
-  Eigen::Matrix3f rotation, scaling;
-  transform.computeRotationScaling(&rotation, &scaling);
-  sample.rotation = Eigen::Quaternionf(rotation).normalized();
-  sample.scale = scaling.diagonal();
-  return sample;
 }
 
 }  // namespace
@@ -98,7 +90,7 @@ engine::Animation syntheticAnimation(const Shot& shot, const ShotScene& scene, d
           parent_from_model = model.nodes[static_cast<size_t>(p)].rest * parent_from_model;
         const Eigen::Vector3f up = parent_from_model.linear().inverse() * Eigen::Vector3f::UnitZ();
         t.samples[static_cast<size_t>(f)] =
-            sampleOf(Eigen::Affine3f(Eigen::AngleAxisf(angle, up.normalized())) * rest);
+            toSample(Eigen::Affine3f(Eigen::AngleAxisf(angle, up.normalized())) * rest);
       }
     }
     chair_turn[actor.seat_prop] = turns;
@@ -107,7 +99,7 @@ engine::Animation syntheticAnimation(const Shot& shot, const ShotScene& scene, d
       engine::AnimationTrack& t = track(person, -1);
       for (int f = 0; f < n; ++f)
         t.samples[static_cast<size_t>(f)] =
-            sampleOf(turns[static_cast<size_t>(f)] *
+            toSample(turns[static_cast<size_t>(f)] *
                      scene.instances[static_cast<size_t>(person)].world_from_model);
     }
   }
@@ -133,7 +125,7 @@ engine::Animation syntheticAnimation(const Shot& shot, const ShotScene& scene, d
       for (int f = 0; f < n; ++f) {
         const float angle = static_cast<float>(motion.peak_rad * s[static_cast<size_t>(f)]);
         t.samples[static_cast<size_t>(f)] =
-            sampleOf(rest * Eigen::AngleAxisf(angle, local_axis.normalized()));
+            toSample(rest * Eigen::AngleAxisf(angle, local_axis.normalized()));
       }
     }
   }
@@ -152,7 +144,7 @@ engine::Animation syntheticAnimation(const Shot& shot, const ShotScene& scene, d
     for (const RobotInstances::Visual& visual : robot.visuals) {
       engine::AnimationTrack& t = track(visual.instance, -1);
       for (int f = 0; f < n; ++f)
-        t.samples[static_cast<size_t>(f)] = sampleOf(Eigen::Affine3f(
+        t.samples[static_cast<size_t>(f)] = toSample(Eigen::Affine3f(
             (world_from_link[static_cast<size_t>(f)][static_cast<size_t>(visual.link)] *
              visual.link_from_visual)
                 .matrix()
@@ -174,7 +166,7 @@ engine::Animation syntheticAnimation(const Shot& shot, const ShotScene& scene, d
       Eigen::Affine3f moved =
           Eigen::Translation3f(towards * 0.20f * v + Eigen::Vector3f(0, 0, 0.25f * v)) * start;
       moved.rotate(Eigen::AngleAxisf(static_cast<float>(30 * kDeg) * v, Eigen::Vector3f::UnitZ()));
-      t.samples[static_cast<size_t>(f)] = sampleOf(moved);
+      t.samples[static_cast<size_t>(f)] = toSample(moved);
     }
   }
   return animation;

@@ -62,6 +62,8 @@ add_library(intent_plan_validator STATIC validation/plan_validator.cpp)
 target_link_libraries(intent_plan_validator PUBLIC intent_app)
 intent_add_tests(validation intent_plan_validator "unit")
 intent_add_tests(scenarios intent_plan_validator "scenario")
+# The timed motion of shipped tasks, re-validated (issue 11): app/shot_motion + the validator.
+intent_add_tests(motion intent_plan_validator "scenario")
 
 # The layering check holds on the tree, and catches a tree that breaks it.
 add_test(NAME build.layering_rule_holds

@@ -217,6 +217,12 @@ void TimedPlan::timeSegment(int index, const TimingSettings& settings,
     width = settings.object_width_m[static_cast<size_t>(target_object)];
   for (size_t a = 0; a < human_arms.size(); ++a) {
     if (hand_travel[a] < kMovingHandM) continue;
+    // Only the arms the segment moves reach: a still arm's hand carried along by the swivel
+    // is not timed (its travel would skew the moving hand's bell).
+    bool moving_arm = false;
+    for (const ArmGrasp& arm : segment.moving_arms)
+      moving_arm |= arm.mechanism == human_arms[a].first && arm.arm == human_arms[a].second;
+    if (!moving_arm && !segment.moving_arms.empty()) continue;
     reaching[a] = true;
     human_s = std::max(human_s, fittsMovementTime(hand_travel[a], width, settings.fitts_intercept_s,
                                                   settings.fitts_slope_s_per_bit));

@@ -129,7 +129,8 @@ TEST(Cli, RenderWritesFramesOrSaysItCannotRunHere) {
   ScratchFolder scratch("cli-render-ok");
   const fs::path out = scratch.path() / "frames";
   const auto result =
-      runIntent({"render", kSketch, "-o", out.string(), "--frames", "1-2", "--size", "64x48"});
+      runIntent({"render", kSketch, "-o", out.string(), "--frames", "1-2", "--size", "64x48",
+                 "--rest"});
   if (result.exit_code == 3) {
     EXPECT_EQ(firstLine(result.err).rfind("intent: error: cannot run here: ", 0), 0u);
     GTEST_SKIP() << "no renderer here: " << result.err;
@@ -152,7 +153,7 @@ TEST(Cli, RenderDrawsAProgressBarOnATerminal) {
   ASSERT_GE(child, 0);
   if (child == 0) {
     execl(binary.c_str(), binary.c_str(), "render", kSketch.c_str(), "-o", out.c_str(), "--frames",
-          "1-2", "--size", "64x48", static_cast<char*>(nullptr));
+          "1-2", "--size", "64x48", "--rest", static_cast<char*>(nullptr));
     _exit(127);
   }
   std::string printed;
@@ -174,7 +175,7 @@ TEST(Cli, RenderDrawsAProgressBarOnATerminal) {
   ASSERT_GE(quiet, 0);
   if (quiet == 0) {
     execl(binary.c_str(), binary.c_str(), "render", "-q", kSketch.c_str(), "-o", out.c_str(),
-          "--size", "64x48", static_cast<char*>(nullptr));
+          "--size", "64x48", "--rest", static_cast<char*>(nullptr));
     _exit(127);
   }
   printed.clear();

@@ -144,6 +144,28 @@ TEST(PlanJson, RoundTripKeepsEveryField) {
   EXPECT_TRUE(back.options.planning_times);
 }
 
+// Timed events (issue 11: grasp/release with their frame in plan.json) read back; untimed
+// plans write neither time_s nor frame.
+TEST(PlanJson, TimedEventsKeepTheirTimeAndFrame) {
+  const ManipulationPlan plan = samplePlan();
+  PlanJsonOptions options = sampleOptions();
+  planner::TimedEvent timed;
+  timed.event = plan.events[0];
+  timed.time_s = 1.25;
+  timed.frame = 31;
+  options.events = {timed};
+  const std::string text = planToJson(plan, options);
+  EXPECT_NE(text.find("\"frame\": 31"), std::string::npos) << text;
+  const PlanJsonFile back = planFromJson(text, "plan.json");
+  ASSERT_EQ(back.options.events.size(), 1u);
+  EXPECT_DOUBLE_EQ(back.options.events[0].time_s, 1.25);
+  EXPECT_EQ(back.options.events[0].frame, 31);
+  EXPECT_EQ(back.options.events[0].event.segment, 0);
+  const std::string untimed = planToJson(plan, sampleOptions());
+  EXPECT_EQ(untimed.find("\"frame\""), std::string::npos);
+  EXPECT_TRUE(planFromJson(untimed, "plan.json").options.events.empty());
+}
+
 TEST(PlanJson, SameInputSameBytesAndNoWallClockByDefault) {
   const std::string a = planToJson(samplePlan(), sampleOptions());
   const std::string b = planToJson(samplePlan(), sampleOptions());

@@ -14,7 +14,7 @@ unset INTENT_DATA_DIR INTENT_SHADER_DIR
 render_demo() {  # render_demo ROOT: the demo's first frame, small, with ROOT's binary and data
   local root=$1 out=$2
   (cd "$scratch" && "$root/bin/intent" render "$root/share/intent/assets/tasks/demo.yaml" -o "$out" \
-     --frames 1-1 --size 320x180 --quiet)
+     --rest --size 320x180 --quiet)
   local frames
   frames=$(find "$out" -name '*.png' | wc -l)
   if [ "$frames" -ne 1 ]; then echo "FAIL: $root rendered $frames frames, expected 1"; exit 1; fi
