@@ -8,6 +8,7 @@
 #include "engine/export/gltf_writer.hpp"
 #include "tests/engine/export/synthetic_shot.hpp"
 #include "tests/export/export_tools.hpp"
+#include "tests/export/planned_task.hpp"
 
 namespace intent {
 namespace {
@@ -44,6 +45,24 @@ TEST(GltfValidator, ExportsHaveNoErrors) {
       EXPECT_EQ(status, 0) << file << ":\n" << report;
       EXPECT_NE(report.find("errors 0 "), std::string::npos) << report;
     }
+}
+
+// `intent export` of the shipped task that plans (place_glasses): baked and sparse .glb, and
+// the JSON .gltf, each with the skinned human bound to the plan, the chair, the glasses and
+// their grasp/release events.
+TEST(GltfValidator, PlannedShippedTaskExportsHaveNoErrors) {
+  for (const auto& [name, extra] :
+       std::vector<std::pair<std::string, std::vector<std::string>>>{
+           {"planned_baked.glb", {}},
+           {"planned_sparse.glb", {"--keys", "sparse"}},
+           {"planned_baked.gltf", {}}}) {
+    const std::string file = testing::exportPlanned(name, extra);
+    ASSERT_FALSE(file.empty()) << name;
+    int status = -1;
+    const std::string report = validate(file, status);
+    EXPECT_EQ(status, 0) << file << ":\n" << report;
+    EXPECT_NE(report.find("errors 0 "), std::string::npos) << report;
+  }
 }
 
 // The check itself fails on a broken file: weights that do not sum to 1.
