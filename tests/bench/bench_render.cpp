@@ -10,7 +10,11 @@
 //                   with Blender (Debian, Workbench with shadows, under xvfb-run) rendering
 //                   the same models and camera at the same size as the peer.
 // Usage: bench_render [--frames N] [--size WxH] [--msaa N] [--shadow-map N] [--no-ground]
-//                     [--shot-seconds S] [--only-shot] [--no-blender] [--blender-frames N]
+//                     [--shot-seconds S] [--only-shot] [--no-planned] [--no-blender]
+//                     [--blender-frames N]
+//   case "shot" with "animation":"planned": the shipped task that plans (place_glasses),
+//                   planned, timed and bound (app/shot_motion), all its frames (--no-planned
+//                   skips it); "prepare_s" includes planning, "render_fps" excludes it.
 // (--msaa, --shadow-map, --no-ground split the frame case's cost by pass; --shot-seconds 0
 // skips the shot cases; the shot is 10 s at 24 frames/s by default)
 
@@ -29,6 +33,7 @@
 #include <vector>
 
 #include "app/render_shot.hpp"
+#include "app/shot_motion.hpp"
 #include "app/synthetic_animation.hpp"
 #include "app/task_script.hpp"
 #include "engine/assets/primitives.hpp"
@@ -111,6 +116,66 @@ std::string capture(const std::string& command) {
   while (fgets(buffer, sizeof buffer, pipe)) out += buffer;
   pclose(pipe);
   return out;
+}
+
+// The planned shot cases: the shipped task that plans end to end (place_glasses) planned,
+// timed and bound (app/shot_motion, what `intent render TASK -o DIR` does), every frame of
+// its timed motion rendered; "prepare_s" is compile + load + plan + time + bind.
+void benchPlannedShot(int width, int height) {
+  namespace fs = std::filesystem;
+  using namespace intent::app;
+  const fs::path task = fs::path(INTENT_SOURCE_DIR) / "assets" / "tasks" / "place_glasses.yaml";
+  const fs::path out = fs::temp_directory_path() / "intent_bench_planned_shot";
+  struct Case {
+    const char* name;
+    RenderQuality quality;
+    bool video;
+  };
+  for (const Case& c : {Case{"preview", RenderQuality::kPreview, false},
+                        Case{"final", RenderQuality::kFinal, false},
+                        Case{"preview", RenderQuality::kPreview, true}}) {
+    fs::remove_all(out);
+    fs::create_directories(out);
+    const auto start = Clock::now();
+    const double cpu_start = cpuSeconds();
+    ShotMotionRequest motion_request;
+    motion_request.script = task;
+    const ShotMotion motion = buildShotMotion(motion_request);
+    const double prepare_s = seconds(start);
+    if (!motion.plan.status.ok()) {
+      std::printf("{\"bench\":\"render\",\"case\":\"shot\",\"task\":\"place_glasses\","
+                  "\"animation\":\"planned\",\"error\":\"no plan: %s\"}\n",
+                  motion.plan.status.message.c_str());
+      return;
+    }
+    RenderRequest request;
+    request.width = width;
+    request.height = height;
+    request.quality = c.quality;
+    if (c.video)
+      request.video = out / "shot.mp4";
+    else
+      request.output_dir = out / "frames";
+    const auto render_start = Clock::now();
+    const RenderReport report =
+        renderShot(motion.loaded.shot, motion.scene, motion.animation, request);
+    const double render_s = seconds(render_start);
+    const double total = seconds(start);
+    const double cpu = cpuSeconds() - cpu_start;
+    std::uintmax_t bytes = 0;
+    for (const auto& e : fs::recursive_directory_iterator(out))
+      if (e.is_regular_file()) bytes += e.file_size();
+    std::printf(
+        "{\"bench\":\"render\",\"case\":\"shot\",\"task\":\"place_glasses\","
+        "\"animation\":\"planned\",\"quality\":\"%s\",\"output\":\"%s\",\"width\":%d,"
+        "\"height\":%d,\"shot_s\":%.2f,\"frames\":%d,\"seconds\":%.2f,\"prepare_s\":%.2f,"
+        "\"render_fps\":%.2f,\"fps\":%.2f,\"cpu_ms_per_frame\":%.1f,\"bytes\":%ju}\n",
+        c.name, c.video ? "mp4" : "png", width, height, motion.motion.duration_s, report.rendered,
+        total, prepare_s, report.rendered / render_s, report.rendered / total,
+        1e3 * cpu / report.rendered, bytes);
+    std::fflush(stdout);
+  }
+  fs::remove_all(out);
 }
 
 // The shot cases: the glasses task, S seconds at 24 frames/s, end to end.
@@ -211,7 +276,7 @@ void benchShot(double seconds_of_shot, int width, int height, bool blender, int 
 
 int main(int argc, char** argv) {
   int frames = 48, width = 1280, height = 720, msaa = 4, shadow_map = 2048;
-  bool ground = true, only_shot = false, blender = true;
+  bool ground = true, only_shot = false, blender = true, planned = true;
   double shot_seconds = 10;
   int blender_frames = 6;
   for (int i = 1; i < argc; ++i) {
@@ -230,6 +295,8 @@ int main(int argc, char** argv) {
       shot_seconds = std::atof(argv[++i]);
     else if (arg == "--only-shot")
       only_shot = true;
+    else if (arg == "--no-planned")
+      planned = false;
     else if (arg == "--no-blender")
       blender = false;
     else if (arg == "--blender-frames" && i + 1 < argc)
@@ -237,11 +304,12 @@ int main(int argc, char** argv) {
     else {
       std::fprintf(stderr,
                    "usage: bench_render [--frames N] [--size WxH] [--msaa N] [--shadow-map N] "
-                   "[--no-ground] [--shot-seconds S] [--only-shot] [--no-blender] "
+                   "[--no-ground] [--shot-seconds S] [--only-shot] [--no-planned] [--no-blender] "
                    "[--blender-frames N]\n");
       return 2;
     }
   }
+  if (planned) benchPlannedShot(width, height);
   if (shot_seconds > 0) benchShot(shot_seconds, width, height, blender, blender_frames);
   if (only_shot) return 0;
   RenderSettings settings;
