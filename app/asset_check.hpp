@@ -2,6 +2,7 @@
 // Validation of the files a task script names (models, URDF robots), before anything runs.
 // Assets are untrusted input: every check reads bounded data and reports, never crashes.
 
+#include <Eigen/Core>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -25,8 +26,22 @@ enum class AssetKind {
 std::optional<std::string> validateAssetFile(const std::filesystem::path& file, AssetKind kind);
 
 // The height of a model's highest vertex above its origin, in its rest pose after the
-// importer's conversion to Z-up metres [m]; nothing if it cannot be loaded or has no vertices.
-std::optional<double> modelTopHeight(const std::filesystem::path& file);
+// importer's conversion to Z-up metres and `scale` [m]; nothing if it cannot be loaded or has
+// no vertices.
+std::optional<double> modelTopHeight(const std::filesystem::path& file,
+                                     const Eigen::Vector3d& scale = Eigen::Vector3d::Ones());
+
+// What `intent check -v` shows of a model: its bounding box in its rest pose after the file's
+// unit and `scale` (Z-up metres), and where its unit came from.
+struct ModelFacts {
+  Eigen::Vector3d size_m = Eigen::Vector3d::Zero();  // bounding-box size [m]
+  double top_m = 0;                                  // highest point above the origin [m]
+  double bottom_m = 0;                               // lowest point [m]
+  double file_unit_m = 1;                            // the file's unit [m per unit]
+  std::string unit_source;                           // engine::Model::file_unit_source
+};
+std::optional<ModelFacts> modelFacts(const std::filesystem::path& file,
+                                     const Eigen::Vector3d& scale = Eigen::Vector3d::Ones());
 
 // The node names of a skinned model (its skeleton); empty when it has no skin or cannot be
 // loaded.

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <map>
+#include <sstream>
 #include <system_error>
 
 #include "app/diagnostic.hpp"
@@ -157,15 +158,41 @@ fs::path scriptArgument(const std::string& command, const Arguments& args) {
   return args.positional[0];
 }
 
+// " (0.12 x 0.08 x 0.1 m, scale 0.01)": a model's bounding-box size after its file's unit and
+// the script's scale, so a user sees at once that a cup is 1.2 m tall.
+std::string sizeText(const Eigen::Vector3d& size_m, const Eigen::Vector3d& scale) {
+  if (size_m.isZero()) return "";
+  auto number = [](double v) {
+    std::ostringstream out;
+    out.precision(3);
+    out << v;
+    return out.str();
+  };
+  std::string text = " (" + number(size_m.x()) + " x " + number(size_m.y()) + " x " +
+                     number(size_m.z()) + " m";
+  if (!scale.isOnes())
+    text += scale.x() == scale.y() && scale.y() == scale.z()
+                ? ", scale " + number(scale.x())
+                : ", scale [" + number(scale.x()) + ", " + number(scale.y()) + ", " +
+                      number(scale.z()) + "]";
+  return text + ")";
+}
+
 void describeShot(const Shot& shot, Console& console) {
   for (const auto& prop : shot.props)
-    console.detail("  prop " + prop.name + ": " + prop.asset.string());
+    console.detail("  prop " + prop.name + ": " + prop.asset.string() +
+                   sizeText(prop.size_m, prop.scale));
   for (const auto& actor : shot.actors)
     console.detail("  actor " + actor.name + ": " +
-                   (actor.urdf.empty() ? actor.asset.string() : actor.urdf.string()));
+                   (actor.urdf.empty() ? actor.asset.string() : actor.urdf.string()) +
+                   sizeText(actor.size_m, Eigen::Vector3d::Constant(actor.scale)));
   for (const auto& object : shot.objects)
     console.detail("  object " + object.name + ": " + object.asset.string() +
+                   sizeText(object.size_m, Eigen::Vector3d::Constant(object.scale)) +
                    (object.support.empty() ? "" : " on " + object.support));
+  for (const auto& warning : shot.warnings)
+    console.detail(warning.where.file + ":" + std::to_string(warning.where.line) + ":" +
+                   std::to_string(warning.where.column) + ": warning: " + warning.message);
   for (const auto& site : shot.sites)
     console.detail("  site " + site.name + (site.actor.empty() ? "" : ": " + site.actor) +
                    (site.bone.empty() ? "" : "." + site.bone) +

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <sstream>
 
 #include "app/diagnostic.hpp"
 
@@ -14,12 +15,21 @@ namespace {
 // Reads each model file once; later requests share the first load.
 class ModelCache {
  public:
+  // `scale`: the script's scale/units (issue 15), applied at import; a file used at two
+  // scales is two models.
   std::shared_ptr<const engine::Model> load(const std::filesystem::path& file,
-                                            const SourceLocation& where) {
-    const std::string key = file.lexically_normal().string();
+                                            const SourceLocation& where,
+                                            const Eigen::Vector3d& scale = Eigen::Vector3d::Ones()) {
+    std::ostringstream key_text;
+    key_text.precision(17);
+    key_text << file.lexically_normal().string() << '|' << scale.x() << ',' << scale.y() << ','
+             << scale.z();
+    const std::string key = key_text.str();
     if (const auto it = models_.find(key); it != models_.end()) return it->second;
     try {
-      auto model = std::make_shared<const engine::Model>(engine::loadModel(file));
+      engine::ImportOptions options;
+      options.scale = scale.cast<float>();
+      auto model = std::make_shared<const engine::Model>(engine::loadModel(file, options));
       models_[key] = model;
       return model;
     } catch (const engine::AssetError& e) {
@@ -164,7 +174,7 @@ LoadedShot loadShot(Shot shot) {
   ModelCache cache;
   for (const PropSpec& prop : shot.props) {
     LoadedProp p;
-    p.model = cache.load(prop.asset, prop.where);
+    p.model = cache.load(prop.asset, prop.where, prop.scale);
     p.mesh = staticMesh(*p.model, prop.name);
     if (p.mesh.triangles.empty())
       throw InputError(prop.where, "prop '" + prop.name + "': its model '" + prop.asset.string() +
@@ -190,7 +200,7 @@ LoadedShot loadShot(Shot shot) {
   }
   for (const ObjectSpec& object : shot.objects) {
     LoadedObject o;
-    o.model = cache.load(object.asset, object.where);
+    o.model = cache.load(object.asset, object.where, Eigen::Vector3d::Constant(object.scale));
     o.mesh = staticMesh(*o.model, object.name);
     if (o.mesh.triangles.empty())
       throw InputError(object.where, "object '" + object.name + "': its model has no triangles");

@@ -22,7 +22,11 @@ struct PropSpec {
   std::filesystem::path asset;  // .glb/.gltf/.obj/... read by assimp
   Eigen::Isometry3d world_from_prop = Eigen::Isometry3d::Identity();
   SourceLocation where;                // the YAML entry, for later errors
-  std::optional<double> top_height_m;  // its top surface above its origin [m]
+  std::optional<double> top_height_m;  // its top surface above its origin [m] (after scale)
+  // The script's `scale`/`units`, per axis of the model's Z-up frame, on top of the file's own
+  // unit (engine::ImportOptions::scale): every consumer loads the model with it.
+  Eigen::Vector3d scale = Eigen::Vector3d::Ones();
+  Eigen::Vector3d size_m = Eigen::Vector3d::Zero();  // bounding-box size after scaling [m]
 };
 
 // An actor: a skinned humanoid (asset) or a URDF robot (urdf), exactly one of the two.
@@ -43,6 +47,8 @@ struct ActorSpec {
   // named_configurations), by joint name; joints it does not name, and `home`, are 0.
   std::map<std::string, double> rest_named_joints;
   std::string seat_prop;                          // the prop it sits on; empty if none
+  double scale = 1.0;  // humans: uniform `scale`/`units` (only 1 is supported yet); robots 1
+  Eigen::Vector3d size_m = Eigen::Vector3d::Zero();  // humans: bounding-box size [m]
   std::map<std::string, std::string> bone_names;  // humanoid (VRM) name -> asset bone
 };
 
@@ -64,6 +70,10 @@ struct ObjectSpec {
   Eigen::Vector2d support_xy_m = Eigen::Vector2d::Zero();  // on the surface, prop frame [m]
   double support_yaw_rad = 0.0;                            // about the surface normal
   bool support_height_known = true;                        // false: z still to be resolved
+  // The script's uniform `scale`/`units` (a grasp set must not be sheared), on top of the
+  // file's unit; its grasp set is in the scaled object frame.
+  double scale = 1.0;
+  Eigen::Vector3d size_m = Eigen::Vector3d::Zero();  // bounding-box size after scaling [m]
 };
 
 // A named site: a point/frame on an actor's bone, on a prop, or fixed in the world.

@@ -24,9 +24,12 @@ int add(ShotScene& scene, const std::string& name, engine::Model model,
   return static_cast<int>(scene.instances.size() - 1);
 }
 
-engine::Model loadOrReport(const std::filesystem::path& file, const SourceLocation& where) {
+engine::Model loadOrReport(const std::filesystem::path& file, const SourceLocation& where,
+                           const Eigen::Vector3d& scale = Eigen::Vector3d::Ones()) {
   try {
-    return engine::loadModel(file);
+    engine::ImportOptions options;
+    options.scale = scale.cast<float>();  // the script's scale/units (issue 15)
+    return engine::loadModel(file, options);
   } catch (const engine::AssetError& e) {
     throw InputError(where, e.what());
   }
@@ -173,10 +176,13 @@ ShotScene buildScene(const Shot& shot, const SceneSources& sources) {
 
 ShotScene loadShotScene(const Shot& shot) {
   SceneSources sources;
-  sources.prop = [&](size_t i) { return loadOrReport(shot.props[i].asset, shot.props[i].where); };
+  sources.prop = [&](size_t i) {
+    return loadOrReport(shot.props[i].asset, shot.props[i].where, shot.props[i].scale);
+  };
   sources.actor = [&](size_t i) { return loadOrReport(shot.actors[i].asset, shot.actors[i].where); };
   sources.object = [&](size_t i) {
-    return loadOrReport(shot.objects[i].asset, shot.objects[i].where);
+    return loadOrReport(shot.objects[i].asset, shot.objects[i].where,
+                        Eigen::Vector3d::Constant(shot.objects[i].scale));
   };
   sources.resolved = [](size_t) { return std::optional<Eigen::Affine3f>(); };
   sources.robot = [](size_t) -> const UrdfRobot* { return nullptr; };

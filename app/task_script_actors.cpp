@@ -1,6 +1,7 @@
 // The actors of a task script: skinned humans (their skeleton, rig file and arms) and URDF
 // robots (their links, joints and named configurations), and the rest posture each starts in.
 #include <algorithm>
+#include <cmath>
 #include <system_error>
 
 #include "app/did_you_mean.hpp"
@@ -38,7 +39,8 @@ void Compiler::compileActor(const Entry& entry) {
   const std::string what = "actor '" + entry.name + "'";
   const Fields f(
       *this, entry.body, what,
-      {"name", "asset", "urdf", "position", "rpy", "yaw", "seat", "arms", "rest", "bones"});
+      {"name", "asset", "urdf", "position", "rpy", "yaw", "seat", "arms", "rest", "bones", "scale",
+       "units"});
   checkEntryName(f, entry);
   ActorSpec actor;
   actor.name = entry.name;
@@ -65,6 +67,20 @@ void Compiler::compileActor(const Entry& entry) {
     robots_[entry.name] = robot;
   }
   actor.world_from_base = readPlacement(f, "position");
+  if (!human && (f.has("scale") || f.has("units")))
+    fail(f.keyNode(f.has("scale") ? "scale" : "units"),
+         what + " is a URDF robot, in URDF's metres: scale its meshes with the URDF's own "
+                "<mesh scale=\"...\">");
+  if (human) {
+    actor.scale = readScale(f, what, "a skinned rig must not be sheared").x();
+    if (std::abs(actor.scale - 1.0) > 1e-12)
+      fail(f.keyNode(f.has("scale") ? "scale" : "units"),
+           what + " is scaled by " + formatNumber(actor.scale) +
+               ": scaling a human is not supported yet (its rig's kinematics and limits are "
+               "in the asset's metres); use a model of the right size");
+    reportSize(what, actor.asset, Eigen::Vector3d::Ones(), actor.where, actor.size_m, false,
+               true);
+  }
 
   if (f.has("seat")) {
     if (!human) fail(f.keyNode("seat"), what + " is a robot: only humans sit on a seat");

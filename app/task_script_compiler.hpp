@@ -73,6 +73,17 @@ class Compiler : public ScriptReader {
   void compileSite(const Entry& entry);
   void compileCamera(const YAML::Node& node);
 
+  // --- scale (task_script_scale.cpp) --------------------------------------------------------
+  // `scale` and `units` of an entry; `uniform_because` (why it must be one number) for objects
+  // and actors, null for props.
+  Eigen::Vector3d readScale(const Fields& f, const std::string& what,
+                            const char* uniform_because) const;
+  // Records the model's scaled size in `size_m`, warns when it is implausible, and returns
+  // what modelFacts found (nothing when the model has no vertices).
+  std::optional<ModelFacts> reportSize(const std::string& what, const std::filesystem::path& asset,
+                  const Eigen::Vector3d& scale, const SourceLocation& where,
+                  Eigen::Vector3d& size_m, bool acted_on_object, bool actor);
+
   // --- actors (task_script_actors.cpp) ------------------------------------------------------
   void compileActor(const Entry& entry);
   void compileRest(const Fields& f, const Entry& entry, ActorSpec& actor);

@@ -1,6 +1,7 @@
 // The scene of a task script: props, objects (their grasp sets and placements), sites, the
 // camera, and the model files they name (each checked before anything runs).
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <system_error>
@@ -85,12 +86,15 @@ void Compiler::checkEntryName(const Fields& fields, const Entry& entry) const {
 
 void Compiler::compileProp(const Entry& entry) {
   const std::string what = "prop '" + entry.name + "'";
-  const Fields f(*this, entry.body, what, {"name", "asset", "position", "rpy", "yaw", "top"});
+  const Fields f(*this, entry.body, what,
+                 {"name", "asset", "position", "rpy", "yaw", "top", "scale", "units"});
   checkEntryName(f, entry);
   PropSpec prop;
   prop.name = entry.name;
   prop.where = locate(entry.body);
   prop.asset = readFile(f.require("asset"), "asset of " + what, AssetKind::kModel);
+  prop.scale = readScale(f, what, nullptr);
+  reportSize(what, prop.asset, prop.scale, prop.where, prop.size_m, false, false);
   prop.world_from_prop = readPlacement(f, "position");
   if (f.has("top")) {
     const double top = readLength(f.get("top"), "top of " + what);
@@ -103,13 +107,27 @@ void Compiler::compileProp(const Entry& entry) {
 void Compiler::compileObject(const Entry& entry) {
   const std::string what = "object '" + entry.name + "'";
   const Fields f(*this, entry.body, what,
-                 {"name", "asset", "grasps", "on", "position", "rpy", "yaw"});
+                 {"name", "asset", "grasps", "on", "position", "rpy", "yaw", "scale", "units"});
   checkEntryName(f, entry);
   ObjectSpec object;
   object.name = entry.name;
   object.where = locate(entry.body);
   object.asset = readFile(f.require("asset"), "asset of " + what, AssetKind::kModel);
-  if (f.has("grasps")) object.grasps = readGraspFile(f.get("grasps"), "grasps of " + what, object);
+  object.scale = readScale(f, what, "a grasp set must not be sheared").x();
+  const auto facts = reportSize(what, object.asset, Eigen::Vector3d::Constant(object.scale),
+                                object.where, object.size_m, true, false);
+  if (f.has("grasps")) {
+    object.grasps = readGraspFile(f.get("grasps"), "grasps of " + what, object);
+    // A set's poses are in the object frame of the scale it was made for (docs/grasp-sets.md).
+    const double made_for = object.grasp_set.made_for_scale;
+    if (std::abs(made_for - object.scale) > 1e-9 * object.scale)
+      fail(f.keyNode(f.has("scale") ? "scale" : f.has("units") ? "units" : "grasps"),
+           what + " is scaled by " + formatNumber(object.scale) + ", but its grasp set '" +
+               f.get("grasps").Scalar() + "' was made for scale " + formatNumber(made_for) +
+               ": its poses would miss the object; make the set for the scaled object, or "
+               "declare 'scale: " + formatNumber(object.scale) +
+               "' in it if its poses are already for that size");
+  }
 
   if (f.has("on")) {
     for (const char* key : {"position", "rpy", "yaw"})
@@ -129,11 +147,15 @@ void Compiler::compileObject(const Entry& entry) {
     if (on.has("yaw")) object.support_yaw_rad = readAngle(on.get("yaw"), "yaw of " + what);
     PropSpec& support = shot_.props.at(prop.index);
     // Without a stated `top`, the surface is the top of the prop's model.
-    if (!support.top_height_m) support.top_height_m = modelTopHeight(support.asset);
+    if (!support.top_height_m) support.top_height_m = modelTopHeight(support.asset, support.scale);
     const double top = support.top_height_m.value_or(0.0);
     object.support_height_known = support.top_height_m.has_value();
     Eigen::Isometry3d on_top = Eigen::Isometry3d::Identity();
-    on_top.translation() = Eigen::Vector3d(object.support_xy_m.x(), object.support_xy_m.y(), top);
+    // The object's lowest point (after its scale) rests on the top: a model whose origin is
+    // not at its bottom (most third-party models) neither sinks in nor floats.
+    const double bottom = facts ? facts->bottom_m : 0.0;
+    on_top.translation() =
+        Eigen::Vector3d(object.support_xy_m.x(), object.support_xy_m.y(), top - bottom);
     on_top.linear() = rotationFromRpy(0, 0, object.support_yaw_rad);
     object.world_from_object = support.world_from_prop * on_top;
   } else if (f.has("position")) {

@@ -34,6 +34,38 @@ bool isZUpByType(const std::filesystem::path& file) {
   return ext == ".stl";
 }
 
+std::string lowerExtension(const std::filesystem::path& file) {
+  std::string ext = file.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+// Records the file's unit. Collada: assimp 5.2 applies <unit meter> itself (as the root
+// node's scale; AI_CONFIG_IMPORT_COLLADA_IGNORE_UNIT_SIZE is off), which is read back here
+// for reporting. FBX: assimp records UnitScaleFactor (centimetres per file unit) in the scene
+// metadata without applying it; loadModel applies it. glTF is in metres by definition.
+void fileUnit(const aiScene* scene, const std::filesystem::path& file, Model& model) {
+  const std::string ext = lowerExtension(file);
+  if (ext == ".gltf" || ext == ".glb") {
+    model.file_unit_source = "glTF: metres by definition";
+  } else if (ext == ".dae" || ext == ".zae") {
+    const aiMatrix4x4& m = scene->mRootNode->mTransformation;
+    const double unit = aiVector3D(m.a1, m.b1, m.c1).Length();
+    model.file_unit_m = unit;
+    model.file_unit_source = "Collada <unit meter>";
+  } else if (ext == ".fbx" && scene->mMetaData != nullptr) {
+    double cm_per_unit = 0;
+    float as_float = 0;
+    if (scene->mMetaData->Get("UnitScaleFactor", as_float)) cm_per_unit = as_float;
+    else scene->mMetaData->Get("UnitScaleFactor", cm_per_unit);
+    if (std::isfinite(cm_per_unit) && cm_per_unit > 0) {
+      model.file_unit_m = cm_per_unit / 100.0;
+      model.file_unit_source = "FBX UnitScaleFactor";
+    }
+  }
+}
+
 // Walks the node graph parents-first, recording each node's index by pointer.
 void collectNodes(const aiNode* node, int parent, Model& model,
                   std::unordered_map<const aiNode*, int>& index) {
@@ -254,17 +286,24 @@ Model loadModel(const std::filesystem::path& file, const ImportOptions& options)
   model.source = file;
   std::unordered_map<const aiNode*, int> node_index;
   collectNodes(scene->mRootNode, -1, model, node_index);
-  // Convert once, here: file units to metres and the file's up axis to Z.
-  for (Node& node : model.nodes) node.rest.translation() *= options.scale;
+  // Convert once, here: the file's up axis to Z, its unit to metres, then the user's scale.
   const bool z_up = options.up == UpAxis::kZ || (options.up == UpAxis::kAuto && isZUpByType(file));
   if (!z_up) model.nodes[0].rest = yUpToZUp() * model.nodes[0].rest;
+  fileUnit(scene, file, model);
+  if (!options.scale.allFinite() || (options.scale.array() <= 0).any())
+    throw AssetError(file.string() + ": the scale must be positive and finite");
+  model.user_scale = options.scale;
+  const Eigen::Vector3f root_scale = options.scale * static_cast<float>(
+      model.file_unit_source.rfind("FBX", 0) == 0 ? model.file_unit_m : 1.0);
+  if (!root_scale.isOnes())
+    model.nodes[0].rest = Eigen::Affine3f(Eigen::Scaling(root_scale)) * model.nodes[0].rest;
 
   std::unordered_map<std::string, int> texture_cache;
   const auto folder = file.parent_path();
   for (unsigned i = 0; i < scene->mNumMaterials; ++i)
     model.materials.push_back(
         convertMaterial(scene, scene->mMaterials[i], folder, model, texture_cache));
-  collectMeshes(scene, scene->mRootNode, options.scale, model, node_index);
+  collectMeshes(scene, scene->mRootNode, 1.0f, model, node_index);
   if (model.meshes.empty()) throw AssetError(file.string() + ": the file has no triangle meshes");
   for (const Mesh& mesh : model.meshes) {
     for (const auto& p : mesh.positions)

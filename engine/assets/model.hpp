@@ -69,6 +69,12 @@ struct Model {
   std::vector<TextureImage> textures;
   std::vector<Skin> skins;
   std::vector<std::string> warnings;  // non-fatal problems (e.g. a texture file not found)
+  // The file's unit as applied at import [m per file unit], and where it came from: Collada's
+  // <unit meter> (applied by assimp, as the root's scale), FBX's UnitScaleFactor [cm per
+  // unit] (applied here), glTF (metres by definition), or no unit in the file (metres assumed).
+  double file_unit_m = 1.0;
+  std::string file_unit_source = "none in the file: metres assumed";
+  Eigen::Vector3f user_scale = Eigen::Vector3f::Ones();  // ImportOptions::scale, as applied
 
   // Index of the node called `name`, if any.
   std::optional<int> findNode(const std::string& name) const;
@@ -85,7 +91,10 @@ enum class UpAxis {
 // Import options.
 struct ImportOptions {
   UpAxis up = UpAxis::kAuto;
-  float scale = 1.0f;  // file units -> metres
+  // The user's scale (a task script's `scale`/`units`), per axis of the Z-up model frame,
+  // applied on top of the file's own unit (Model::file_unit_m): a root scaling, so every node,
+  // mesh, bound and skin of the model is scaled alike.
+  Eigen::Vector3f scale = Eigen::Vector3f::Ones();
 };
 
 // Thrown when a model file cannot be imported: missing, empty, unsupported, corrupt.
@@ -96,7 +105,8 @@ class AssetError : public std::runtime_error {
 };
 
 // Reads a model file with assimp: triangulated, smooth normals where missing, at most four
-// bone weights per vertex (renormalised), the root rotated into Z-up. Throws AssetError.
+// bone weights per vertex (renormalised), the root rotated into Z-up and scaled into metres
+// (the file's unit, once) times options.scale. Throws AssetError.
 Model loadModel(const std::filesystem::path& file, const ImportOptions& options = {});
 
 // The file extensions assimp (as linked here) has an importer for: lower case, with the dot,

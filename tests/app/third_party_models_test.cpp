@@ -95,5 +95,36 @@ TEST(ThirdPartyModels, FormatsAssimpReadsPassTheCheck) {
   EXPECT_FALSE(std::binary_search(extensions.begin(), extensions.end(), std::string(".yaml")));
 }
 
+// The unit a file declares is honoured once, at import: assimp applies Collada's <unit meter>
+// (the duck says centimetres); FBX's UnitScaleFactor (centimetres per file unit), which assimp
+// only records, is applied by engine::loadModel: the same cubes saved with factor 1 (numbers in
+// cm) and with factor 100 (numbers in m) are the same size in metres.
+TEST(ThirdPartyModels, FileUnitsAreHonouredOnce) {
+  const auto duck = modelFacts(kModels / "Collada" / "duck.zae");
+  ASSERT_TRUE(duck);
+  EXPECT_NEAR(duck->file_unit_m, 0.01, 1e-9);
+  EXPECT_EQ(duck->unit_source, "Collada <unit meter>");
+  EXPECT_NEAR(duck->size_m.maxCoeff(), 1.65, 0.01);  // a 1.65 m duck, as Sony modelled it
+  const auto teapots = modelFacts(kModels / "Collada" / "teapots.DAE");  // meter="0,010000"
+  ASSERT_TRUE(teapots);
+  EXPECT_NEAR(teapots->file_unit_m, 0.01, 1e-9);
+
+  const auto cm = modelFacts(kModels / "FBX" / "cubes_with_names.fbx");              // factor 1
+  const auto m = modelFacts(kModels / "FBX" / "cubes_with_mirroring_and_pivot.fbx");  // 100
+  ASSERT_TRUE(cm && m);
+  EXPECT_EQ(cm->unit_source, "FBX UnitScaleFactor");
+  EXPECT_NEAR(cm->file_unit_m, 0.01, 1e-9);
+  EXPECT_NEAR(m->file_unit_m, 1.0, 1e-9);
+  // x and the height agree (the second file mirrors and pivots along its depth); float
+  // vertices of ~0.2 m: 1e-5 m.
+  EXPECT_NEAR(cm->size_m.x(), 0.209328, 1e-5);
+  EXPECT_NEAR(m->size_m.x(), cm->size_m.x(), 1e-5);
+  EXPECT_NEAR(m->size_m.y(), cm->size_m.y(), 1e-5);
+  // The script's scale applies on top: 1/10 of the cubes in every axis.
+  const auto tenth = modelFacts(kModels / "FBX" / "cubes_with_names.fbx", Eigen::Vector3d::Constant(0.1));
+  ASSERT_TRUE(tenth);
+  EXPECT_TRUE(tenth->size_m.isApprox(0.1 * cm->size_m, 1e-5));
+}
+
 }  // namespace
 }  // namespace intent::app
