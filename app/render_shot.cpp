@@ -175,6 +175,8 @@ RenderReport renderShot(const Shot& shot, const ShotScene& scene,
   RenderReport report;
   report.first_frame = first;
   report.last_frame = last;
+  report.camera = camera;
+  report.shot_bounds = shot_bounds;
   std::optional<engine::FrameWriter> writer;
   if (!request.output_dir.empty()) writer.emplace();
   const int total = last - first + 1;

@@ -42,6 +42,8 @@ struct RenderReport {
   int first_frame = 0, last_frame = 0;  // the range covered
   int rendered = 0;                     // frames drawn
   int skipped = 0;                      // frames kept from an earlier run (--resume)
+  engine::Camera camera;                // the camera used (the script's, or the default framing)
+  Eigen::AlignedBox3f shot_bounds;      // every instance's bounds over all frames of the shot
 };
 
 // Called after each frame is done (drawn, or found complete): (frames done, total).

@@ -12,6 +12,7 @@
 
 #include "app/render_shot.hpp"
 #include "app/shot_motion.hpp"
+#include "engine/export/bvh_writer.hpp"
 #include "engine/media/image.hpp"
 
 namespace intent::app {
@@ -71,6 +72,48 @@ TEST(RenderPlannedShot, EveryFrameOfTheTimedShotIsWritten) {
   std::snprintf(last, sizeof last, "place_glasses.%04d.png", expected);
   EXPECT_TRUE(fs::exists(request.output_dir / last));
   fs::remove_all(request.output_dir.parent_path());
+}
+
+// Without a camera in the script, the default camera frames the whole motion: every bone of the
+// human and the glasses project inside the image at every frame of the shot (only frame 1 is
+// rendered; the framing comes from the bounds over all frames).
+TEST(RenderPlannedShot, DefaultCameraFramesTheWholeMotion) {
+  const ShotMotion& s = placeGlasses();
+  ASSERT_TRUE(s.plan.status.ok()) << s.plan.status.message;
+  Shot shot = s.loaded.shot;
+  shot.camera.reset();
+  RenderRequest request;
+  request.output_dir = freshDir("default_camera");
+  request.first_frame = request.last_frame = 1;
+  request.width = 160;
+  request.height = 90;
+  request.quality = RenderQuality::kPreview;
+  const RenderReport report = renderShot(shot, s.scene, s.animation, request);
+  fs::remove_all(request.output_dir.parent_path());
+  const engine::Camera& camera = report.camera;
+  const Eigen::Matrix4f clip_from_world =
+      camera.projection(static_cast<float>(request.width) / request.height) * camera.view();
+  const int human = s.scene.find("human"), glasses = s.scene.find("glasses");
+  double worst = 0;  // largest |NDC| coordinate of any point (<= 1: inside the image)
+  int points = 0;
+  for (int f = 0; f < s.animation.frame_count; ++f) {
+    std::vector<Eigen::Vector3f> world;
+    for (const Eigen::Affine3f& node :
+         engine::animatedNodeWorld(s.scene.models, s.scene.instances, human, s.animation, f))
+      world.push_back(node.translation());
+    world.push_back(
+        engine::animatedPlacement(s.scene.instances, glasses, s.animation, f).translation());
+    for (const Eigen::Vector3f& p : world) {
+      EXPECT_TRUE(report.shot_bounds.contains(p)) << "frame " << f + 1;
+      const Eigen::Vector4f clip = clip_from_world * p.homogeneous();
+      ASSERT_GT(clip.w(), 0);
+      worst = std::max(worst, static_cast<double>(clip.head<2>().cwiseAbs().maxCoeff() / clip.w()));
+      ++points;
+    }
+  }
+  std::printf("default camera: %d points over %d frames, largest |ndc| %.3f\n", points,
+              s.animation.frame_count, worst);
+  EXPECT_LE(worst, 1.0);
 }
 
 TEST(RenderPlannedShot, TheCarriedGlassesAreDrawnWhereThePlanPutsThem) {
