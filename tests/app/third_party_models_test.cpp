@@ -126,5 +126,34 @@ TEST(ThirdPartyModels, FileUnitsAreHonouredOnce) {
   EXPECT_TRUE(tenth->size_m.isApprox(0.1 * cm->size_m, 1e-5));
 }
 
+// `intent check -v` shows each model's size in metres after scaling, and warns (exit 0) about
+// an object no hand can hold: Wuson as read is 3.24 m long; scaled by 0.1 it is 0.324 m.
+TEST(ThirdPartyModels, CheckVerbosePrintsScaledSizesAndWarnsAboutImplausibleOnes) {
+  ScratchFolder scratch("assimp-sizes");
+  const fs::path wuson = kModels / "OFF" / "Wuson.off";
+  std::ofstream(scratch.path() / "sizes.yaml")
+      << "props:\n  - {name: statue, asset: \"" << wuson.string() << "\", scale: 0.1}\n"
+      << "objects:\n  - {name: big, asset: \"" << wuson.string() << "\", position: [0, 0, 1]}\n"
+      << "  - {name: small, asset: \"" << wuson.string()
+      << "\", position: [0, 0, 1], units: mm}\n";
+  const auto result = runIntent({"-v", "check", "sizes.yaml"}, scratch.path());
+  EXPECT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_NE(result.err.find("  prop statue: " + wuson.string() +
+                            " (0.092 x 0.324 x 0.152 m, scale 0.1)"),
+            std::string::npos)
+      << result.err;
+  EXPECT_NE(result.err.find("sizes.yaml:4:5: warning: object 'big' is 3.24448 m across, larger "
+                            "than an arm span (1.8 m): check its scale or units"),
+            std::string::npos)
+      << result.err;
+  EXPECT_NE(result.err.find("sizes.yaml:5:5: warning: object 'small' is 0.00324448 m across, "
+                            "smaller than a fingertip (1 cm): check its scale or units"),
+            std::string::npos)
+      << result.err;
+  EXPECT_EQ(result.err.find("statue' is"), std::string::npos);  // props are not warned about
+  // Without -v: the one-line summary, no warnings.
+  EXPECT_EQ(runIntent({"check", "sizes.yaml"}, scratch.path()).err, "");
+}
+
 }  // namespace
 }  // namespace intent::app

@@ -1,8 +1,16 @@
 #include "app/urdf.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 
 #include "app/diagnostic.hpp"
+#include "app/loaded_shot.hpp"
+#include "app/shot_scene.hpp"
+#include "app/task_script.hpp"
+#include "engine/assets/model.hpp"
 #include "planner/common/random.hpp"
 #include "planner/ik/six_r_ik.hpp"
 #include "planner/kinematics/kinematic_chain.hpp"
@@ -143,6 +151,66 @@ TEST(Urdf, VisualsCarryTheirMaterialColour) {
   EXPECT_TRUE(robot.links[0].visuals.at(0).color.isApprox(Eigen::Vector4d(0.85, 0.45, 0.1, 1), 1e-6))  // urdfdom stores floats
       << robot.links[0].name << " " << robot.links[0].visuals.at(0).color.transpose();
   EXPECT_TRUE(robot.links[1].visuals.at(0).color.isApprox(Eigen::Vector4d(0.8, 0.8, 0.8, 1)));  // none given
+}
+
+}  // namespace
+}  // namespace intent::app
+
+// URDF's <mesh scale> is honoured downstream, not only parsed: the link's rendered visual
+// (app/shot_scene) and its collision mesh for the planner (app/loaded_shot) are the mesh
+// scaled per axis, under the visual's origin. Float vertices under 1 m: 1e-6 m.
+namespace intent::app {
+namespace {
+
+Eigen::AlignedBox3d boundsOf(const std::vector<Eigen::Vector3d>& points) {
+  Eigen::AlignedBox3d box;
+  for (const Eigen::Vector3d& p : points) box.extend(p);
+  return box;
+}
+
+TEST(Urdf, MeshScaleIsHonouredByTheRendererAndTheCollisionMeshes) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("intent-urdf-scale-" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path mug = std::filesystem::path(INTENT_SOURCE_DIR) / "assets" / "props" /
+                                    "mug.glb";  // a solid (tests/app/files/box.glb is flat)
+  if (!std::filesystem::exists(mug)) GTEST_SKIP() << "assets not generated";
+  std::filesystem::copy_file(mug, dir / "box.glb", std::filesystem::copy_options::overwrite_existing);
+  auto bounds = [&](const std::string& scale) {
+    std::ofstream(dir / "robot.urdf")
+        << "<?xml version=\"1.0\"?>\n<robot name=\"r\">\n  <link name=\"base\">\n"
+        << "    <visual><origin xyz=\"0 0 0.5\"/><geometry><mesh filename=\"box.glb\"" << scale
+        << "/></geometry></visual>\n"
+        << "    <collision><origin xyz=\"0 0 0.5\"/><geometry><mesh filename=\"box.glb\"" << scale
+        << "/></geometry></collision>\n  </link>\n</robot>\n";
+    const Shot shot = compileTaskScriptText("actors:\n  - {name: robot, urdf: robot.urdf}\n",
+                                            dir / "scene.yaml");
+    const LoadedShot loaded = loadShot(shot);
+    EXPECT_EQ(loaded.actors.at(0).collision.size(), 1u);
+    const Eigen::AlignedBox3d collision = boundsOf(loaded.actors.at(0).collision.at(0).mesh.vertices);
+    const ShotScene scene = loadShotScene(shot);
+    const int i = scene.find("robot/base");
+    EXPECT_GE(i, 0);
+    const engine::ShotInstance& instance = scene.instances.at(static_cast<size_t>(i));
+    const engine::Model& model = scene.models.at(static_cast<size_t>(instance.model));
+    const Eigen::AlignedBox3f local = engine::modelBounds(model, engine::Pose(model).worldTransforms());
+    Eigen::AlignedBox3d visual;
+    for (int c = 0; c < 8; ++c)
+      visual.extend((instance.world_from_model *
+                     local.corner(static_cast<Eigen::AlignedBox3f::CornerType>(c)))
+                        .cast<double>());
+    return std::make_pair(collision, visual);
+  };
+  const auto [collision_1, visual_1] = bounds("");
+  const auto [collision_s, visual_s] = bounds(" scale=\"2 1 0.5\"");
+  const Eigen::Vector3d scale(2, 1, 0.5);
+  EXPECT_TRUE(collision_s.sizes().isApprox(scale.cwiseProduct(collision_1.sizes()), 1e-6));
+  EXPECT_TRUE(visual_s.sizes().isApprox(scale.cwiseProduct(visual_1.sizes()), 1e-6));
+  // The scale is about the mesh's own origin, then the visual's origin lifts it by 0.5 m.
+  EXPECT_NEAR(collision_s.min().z(), 0.5 + 0.5 * (collision_1.min().z() - 0.5), 1e-6);
+  EXPECT_NEAR(visual_s.min().z(), collision_s.min().z(), 1e-6);
+  EXPECT_GT(collision_1.sizes().minCoeff(), 0.01);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -32,6 +32,7 @@ add_executable(task_script_fuzz
   ${INTENT_ROOT}/app/task_script_actors.cpp
   ${INTENT_ROOT}/app/task_script_names.cpp
   ${INTENT_ROOT}/app/task_script_reader.cpp
+  ${INTENT_ROOT}/app/task_script_scale.cpp
   ${INTENT_ROOT}/app/task_script_scene.cpp
   ${INTENT_ROOT}/app/task_script_tasks.cpp
   ${INTENT_ROOT}/app/task_script_units.cpp
