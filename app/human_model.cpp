@@ -518,6 +518,12 @@ HumanActor buildHumanActor(const ActorSpec& actor, const engine::Model& model, c
       if (!rb.collision) continue;
       const auto node = skeleton.find(rb.name);
       if (!node) continue;
+      // Hand bones: the hand's own capsules (several for the palm) where the rig gives them.
+      if (!rb.collision_parts.empty()) {
+        for (const RigCapsule& c : rb.collision_parts)
+          place(*node, rb.name, rb.parent, {0, c.a, c.b, c.radius_m});
+        continue;
+      }
       place(*node, rb.name, rb.parent,
             {0, rb.collision->a, rb.collision->b, rb.collision->radius_m});
     }

@@ -30,10 +30,9 @@ Eigen::Vector3d readUnit(const YamlDocument& doc, const YAML::Node& node, const 
   return v.normalized();
 }
 
-RigCapsule readCapsule(const YamlDocument& doc, const YAML::Node& node, const std::string& what) {
-  const YamlMap collision(doc, node, "the collision of " + what, {"capsule"});
-  const YamlMap capsule(doc, collision.get("capsule"), "the capsule of " + what,
-                        {"a", "b", "radius"});
+RigCapsule readOneCapsule(const YamlDocument& doc, const YAML::Node& node,
+                          const std::string& what) {
+  const YamlMap capsule(doc, node, "the capsule of " + what, {"a", "b", "radius"});
   RigCapsule c;
   c.a = doc.readVector3(capsule.get("a"), "capsule end a of " + what);
   c.b = doc.readVector3(capsule.get("b"), "capsule end b of " + what);
@@ -41,6 +40,20 @@ RigCapsule readCapsule(const YamlDocument& doc, const YAML::Node& node, const st
   if (c.radius_m <= 0)
     doc.fail(capsule.get("radius"), "capsule radius of " + what + " must be positive (metres)");
   return c;
+}
+
+// collision: {capsule: {...}} and, for hand bones, also capsules: [{...}, ...], the hand's own
+// shape (several for the palm).
+RigCapsule readCapsule(const YamlDocument& doc, const YAML::Node& node, const std::string& what,
+                       std::vector<RigCapsule>& parts) {
+  const YamlMap collision(doc, node, "the collision of " + what, {"capsule"}, {"capsules"});
+  if (collision.has("capsules")) {
+    const YAML::Node list = collision.get("capsules");
+    if (!list.IsSequence() || list.size() == 0)
+      doc.fail(list, "capsules of " + what + " must be a non-empty list of capsules");
+    for (const auto& c : list) parts.push_back(readOneCapsule(doc, c, what));
+  }
+  return readOneCapsule(doc, collision.get("capsule"), what);
 }
 
 RigDof readDof(const YamlDocument& doc, const YAML::Node& node, const std::string& bone) {
@@ -113,7 +126,8 @@ void readBones(const YamlDocument& doc, const YAML::Node& list, RigFile& rig) {
           doc.fail(d, "bone '" + bone.name + "' has two DOFs named '" + dof.name + "'");
       bone.dofs.push_back(std::move(dof));
     }
-    if (f.has("collision")) bone.collision = readCapsule(doc, f.get("collision"), what);
+    if (f.has("collision"))
+      bone.collision = readCapsule(doc, f.get("collision"), what, bone.collision_parts);
     rig.bones.push_back(std::move(bone));
   }
 }

@@ -52,6 +52,9 @@ struct RigBone {
   std::vector<RigDof> dofs;                        // rotational DOFs in application order
   std::optional<RigCapsule> collision;             // collision capsule, if the bone has one
   SourceLocation where;                            // the bone's entry in the rig file
+  // The hand's own shape where the file gives one (`capsules`: hand bones, several for the
+  // palm), else empty; `collision` is then the coarser capsule fitted to the bone's vertices.
+  std::vector<RigCapsule> collision_parts;
 };
 
 // A named hand posture: a value for side-less finger keys (applies to either hand).

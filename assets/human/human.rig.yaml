@@ -76,28 +76,28 @@ bones:
     dofs:
       - {name: flexion, axis: [-1, 0, 0], min_deg: -70, max_deg: 80}
       - {name: radialDeviation, axis: [0, 0, -1], min_deg: -30, max_deg: 20}
-    collision: {capsule: {a: [0.0024, 0.06446, -0.00206], b: [-0.004625, 0.021092, -0.002586], radius: 0.045438}}  # bone frame, rest
+    collision: {capsule: {a: [0.0024, 0.06446, -0.00206], b: [-0.004625, 0.021092, -0.002586], radius: 0.045438}, capsules: [{a: [-0.027, 0.016, -0.004], b: [-0.027, 0.084, -0.004], radius: 0.013}, {a: [-0.018, 0.016, -0.004], b: [-0.018, 0.084, -0.004], radius: 0.013}, {a: [-0.009, 0.016, -0.004], b: [-0.009, 0.084, -0.004], radius: 0.013}, {a: [0, 0.016, -0.004], b: [0, 0.084, -0.004], radius: 0.013}, {a: [0.009, 0.016, -0.004], b: [0.009, 0.084, -0.004], radius: 0.013}, {a: [0.018, 0.016, -0.004], b: [0.018, 0.084, -0.004], radius: 0.013}, {a: [0.027, 0.016, -0.004], b: [0.027, 0.084, -0.004], radius: 0.013}]}  # bone frame, rest
   - name: leftThumbMetacarpal
     parent: leftHand
     head: [-0.001, 0.798, 1.046]
     tail: [0.02915, 0.835687, 1.032935]
     dofs:
       - {name: opposition, axis: [0, 1, 0], min_deg: -15, max_deg: 75, posture_key: thumbMetacarpal}
-    collision: {capsule: {a: [0.011294, 0.003985, -0.00341], b: [0.018475, 0.023048, -0.007357], radius: 0.023764}}  # bone frame, rest
+    collision: {capsule: {a: [0.011294, 0.003985, -0.00341], b: [0.018475, 0.023048, -0.007357], radius: 0.023764}, capsules: [{a: [0, 0, 0], b: [0.03015, 0.037687, -0.013065], radius: 0.0135}]}  # bone frame, rest
   - name: leftThumbProximal
     parent: leftThumbMetacarpal
     head: [0.02915, 0.835687, 1.032935]
     tail: [0.050857, 0.862822, 1.023528]
     dofs:
       - {name: flexion, axis: [0, 0, 1], min_deg: -10, max_deg: 60, posture_key: thumbProximal}
-    collision: {capsule: {a: [0.000991, 0.000205, -0.000693], b: [0.017346, 0.022283, -0.007375], radius: 0.013375}}  # bone frame, rest
+    collision: {capsule: {a: [0.000991, 0.000205, -0.000693], b: [0.017346, 0.022283, -0.007375], radius: 0.013375}, capsules: [{a: [0, 0, 0], b: [0.021708, 0.027135, -0.009407], radius: 0.0115}]}  # bone frame, rest
   - name: leftThumbDistal
     parent: leftThumbProximal
     head: [0.050857, 0.862822, 1.023528]
     tail: [0.068947, 0.885434, 1.01569]
     dofs:
       - {name: flexion, axis: [0, 0, 1], min_deg: -15, max_deg: 80, posture_key: thumbDistal}
-    collision: {capsule: {a: [0.000237, 0.000277, -0.000507], b: [0.016188, 0.020296, -0.007111], radius: 0.011878}}  # bone frame, rest
+    collision: {capsule: {a: [0.000237, 0.000277, -0.000507], b: [0.016188, 0.020296, -0.007111], radius: 0.011878}, capsules: [{a: [0, 0, 0], b: [0.01809, 0.022612, -0.007839], radius: 0.0105}]}  # bone frame, rest
   - name: leftIndexProximal
     parent: leftHand
     head: [0.002, 0.86, 1.058]
@@ -105,21 +105,21 @@ bones:
     dofs:
       - {name: spread, axis: [0, 0, -1], min_deg: -20, max_deg: 20, posture_key: indexSpread}
       - {name: flexion, axis: [-0.994522, 0.104528, 0], min_deg: -20, max_deg: 90, posture_key: indexProximal}
-    collision: {capsule: {a: [0.003132, 0.002301, -0.001482], b: [0.003184, 0.03518, 0.000139], radius: 0.01375}}  # bone frame, rest
+    collision: {capsule: {a: [0.003132, 0.002301, -0.001482], b: [0.003184, 0.03518, 0.000139], radius: 0.01375}, capsules: [{a: [0, 0, 0], b: [0.004704, 0.044753, 0], radius: 0.0094}]}  # bone frame, rest
   - name: leftIndexIntermediate
     parent: leftIndexProximal
     head: [0.006704, 0.904753, 1.058]
     tail: [0.009422, 0.930611, 1.058]
     dofs:
       - {name: flexion, axis: [-0.994522, 0.104528, 0], min_deg: 0, max_deg: 110, posture_key: indexIntermediate}
-    collision: {capsule: {a: [-0.00034, 0.00134, -0.000978], b: [0.003149, 0.020181, 0.001247], radius: 0.010531}}  # bone frame, rest
+    collision: {capsule: {a: [-0.00034, 0.00134, -0.000978], b: [0.003149, 0.020181, 0.001247], radius: 0.010531}, capsules: [{a: [0, 0, 0], b: [0.002718, 0.025858, 0], radius: 0.0086}]}  # bone frame, rest
   - name: leftIndexDistal
     parent: leftIndexIntermediate
     head: [0.009422, 0.930611, 1.058]
     tail: [0.011617, 0.951496, 1.058]
     dofs:
       - {name: flexion, axis: [-0.994522, 0.104528, 0], min_deg: -5, max_deg: 80, posture_key: indexDistal}
-    collision: {capsule: {a: [-0.000284, 0.002378, 0.000512], b: [0.002013, 0.018754, -0.000003], radius: 0.009149}}  # bone frame, rest
+    collision: {capsule: {a: [-0.000284, 0.002378, 0.000512], b: [0.002013, 0.018754, -0.000003], radius: 0.009149}, capsules: [{a: [0, 0, 0], b: [0.002195, 0.020885, 0], radius: 0.0078}]}  # bone frame, rest
   - name: leftMiddleProximal
     parent: leftHand
     head: [-0.017, 0.86, 1.06]
@@ -127,21 +127,21 @@ bones:
     dofs:
       - {name: spread, axis: [0, 0, -1], min_deg: -20, max_deg: 20, posture_key: middleSpread}
       - {name: flexion, axis: [-0.999848, 0.017452, 0], min_deg: -20, max_deg: 90, posture_key: middleProximal}
-    collision: {capsule: {a: [-0.00064, 0.000065, 0.000073], b: [0.000558, 0.036923, 0.000969], radius: 0.014038}}  # bone frame, rest
+    collision: {capsule: {a: [-0.00064, 0.000065, 0.000073], b: [0.000558, 0.036923, 0.000969], radius: 0.014038}, capsules: [{a: [0, 0, 0], b: [0.00082, 0.046993, 0], radius: 0.0097}]}  # bone frame, rest
   - name: leftMiddleIntermediate
     parent: leftMiddleProximal
     head: [-0.01618, 0.906993, 1.06]
     tail: [-0.015691, 0.934989, 1.06]
     dofs:
       - {name: flexion, axis: [-0.999848, 0.017452, 0], min_deg: 0, max_deg: 110, posture_key: middleIntermediate}
-    collision: {capsule: {a: [-0.000212, 0.02663, -0.000667], b: [0.000297, 0.001292, 0.000082], radius: 0.009821}}  # bone frame, rest
+    collision: {capsule: {a: [-0.000212, 0.02663, -0.000667], b: [0.000297, 0.001292, 0.000082], radius: 0.009821}, capsules: [{a: [0, 0, 0], b: [0.000489, 0.027996, 0], radius: 0.0088}]}  # bone frame, rest
   - name: leftMiddleDistal
     parent: leftMiddleIntermediate
     head: [-0.015691, 0.934989, 1.06]
     tail: [-0.015325, 0.955985, 1.06]
     dofs:
       - {name: flexion, axis: [-0.999848, 0.017452, 0], min_deg: -5, max_deg: 80, posture_key: middleDistal}
-    collision: {capsule: {a: [0.000201, 0.017892, -0.000185], b: [0.00077, 0.001776, -0.001232], radius: 0.010164}}  # bone frame, rest
+    collision: {capsule: {a: [0.000201, 0.017892, -0.000185], b: [0.00077, 0.001776, -0.001232], radius: 0.010164}, capsules: [{a: [0, 0, 0], b: [0.000367, 0.020997, 0], radius: 0.008}]}  # bone frame, rest
   - name: leftRingProximal
     parent: leftHand
     head: [-0.036, 0.855, 1.058]
@@ -149,21 +149,21 @@ bones:
     dofs:
       - {name: spread, axis: [0, 0, -1], min_deg: -20, max_deg: 20, posture_key: ringSpread}
       - {name: flexion, axis: [-0.996195, -0.087156, 0], min_deg: -20, max_deg: 90, posture_key: ringProximal}
-    collision: {capsule: {a: [-0.002911, 0.030754, 0.000167], b: [-0.000269, 0.004023, -0.000285], radius: 0.015224}}  # bone frame, rest
+    collision: {capsule: {a: [-0.002911, 0.030754, 0.000167], b: [-0.000269, 0.004023, -0.000285], radius: 0.015224}, capsules: [{a: [0, 0, 0], b: [-0.003748, 0.042836, 0], radius: 0.0092}]}  # bone frame, rest
   - name: leftRingIntermediate
     parent: leftRingProximal
     head: [-0.039748, 0.897836, 1.058]
     tail: [-0.042101, 0.924734, 1.058]
     dofs:
       - {name: flexion, axis: [-0.996195, -0.087156, 0], min_deg: 0, max_deg: 110, posture_key: ringIntermediate}
-    collision: {capsule: {a: [-0.002999, 0.023844, 0.000617], b: [0.000436, 0.000779, 0.000211], radius: 0.009479}}  # bone frame, rest
+    collision: {capsule: {a: [-0.002999, 0.023844, 0.000617], b: [0.000436, 0.000779, 0.000211], radius: 0.009479}, capsules: [{a: [0, 0, 0], b: [-0.002353, 0.026897, 0], radius: 0.0083}]}  # bone frame, rest
   - name: leftRingDistal
     parent: leftRingIntermediate
     head: [-0.042101, 0.924734, 1.058]
     tail: [-0.043844, 0.944658, 1.058]
     dofs:
       - {name: flexion, axis: [-0.996195, -0.087156, 0], min_deg: -5, max_deg: 80, posture_key: ringDistal}
-    collision: {capsule: {a: [-0.001399, 0.017509, -0.000341], b: [0.00039, 0.000382, 0.000855], radius: 0.009163}}  # bone frame, rest
+    collision: {capsule: {a: [-0.001399, 0.017509, -0.000341], b: [0.00039, 0.000382, 0.000855], radius: 0.009163}, capsules: [{a: [0, 0, 0], b: [-0.001743, 0.019924, 0], radius: 0.0075}]}  # bone frame, rest
   - name: leftLittleProximal
     parent: leftHand
     head: [-0.054, 0.847, 1.055]
@@ -171,21 +171,21 @@ bones:
     dofs:
       - {name: spread, axis: [0, 0, -1], min_deg: -20, max_deg: 20, posture_key: littleSpread}
       - {name: flexion, axis: [-0.978148, -0.207912, 0], min_deg: -20, max_deg: 90, posture_key: littleProximal}
-    collision: {capsule: {a: [-0.004596, 0.017587, 0.000014], b: [-0.005028, 0.007838, -0.001103], radius: 0.017757}}  # bone frame, rest
+    collision: {capsule: {a: [-0.004596, 0.017587, 0.000014], b: [-0.005028, 0.007838, -0.001103], radius: 0.017757}, capsules: [{a: [0, 0, 0], b: [-0.007069, 0.033257, 0], radius: 0.0082}]}  # bone frame, rest
   - name: leftLittleIntermediate
     parent: leftLittleProximal
     head: [-0.061069, 0.880257, 1.055]
     tail: [-0.065435, 0.900798, 1.055]
     dofs:
       - {name: flexion, axis: [-0.978148, -0.207912, 0], min_deg: 0, max_deg: 110, posture_key: littleIntermediate}
-    collision: {capsule: {a: [-0.00346, 0.01653, 0], b: [-0.000435, 0.000807, 0], radius: 0.008306}}  # bone frame, rest
+    collision: {capsule: {a: [-0.00346, 0.01653, 0], b: [-0.000435, 0.000807, 0], radius: 0.008306}, capsules: [{a: [0, 0, 0], b: [-0.004366, 0.020541, 0], radius: 0.0074}]}  # bone frame, rest
   - name: leftLittleDistal
     parent: leftLittleIntermediate
     head: [-0.065435, 0.900798, 1.055]
     tail: [-0.069385, 0.919383, 1.055]
     dofs:
       - {name: flexion, axis: [-0.978148, -0.207912, 0], min_deg: -5, max_deg: 80, posture_key: littleDistal}
-    collision: {capsule: {a: [-0.00097, 0.002243, 0], b: [-0.003026, 0.01685, 0], radius: 0.007912}}  # bone frame, rest
+    collision: {capsule: {a: [-0.00097, 0.002243, 0], b: [-0.003026, 0.01685, 0], radius: 0.007912}, capsules: [{a: [0, 0, 0], b: [-0.00395, 0.018585, 0], radius: 0.0068}]}  # bone frame, rest
   - name: leftUpperLeg
     parent: hips
     head: [0.02, 0.09, 0.555]
@@ -240,28 +240,28 @@ bones:
     dofs:
       - {name: flexion, axis: [1, 0, 0], min_deg: -70, max_deg: 80}
       - {name: radialDeviation, axis: [0, 0, 1], min_deg: -30, max_deg: 20}
-    collision: {capsule: {a: [0.002328, -0.064655, -0.002037], b: [-0.004601, -0.02093, -0.00259], radius: 0.045389}}  # bone frame, rest
+    collision: {capsule: {a: [0.002328, -0.064655, -0.002037], b: [-0.004601, -0.02093, -0.00259], radius: 0.045389}, capsules: [{a: [-0.027, -0.084, -0.004], b: [-0.027, -0.016, -0.004], radius: 0.013}, {a: [-0.018, -0.084, -0.004], b: [-0.018, -0.016, -0.004], radius: 0.013}, {a: [-0.009, -0.084, -0.004], b: [-0.009, -0.016, -0.004], radius: 0.013}, {a: [0, -0.084, -0.004], b: [0, -0.016, -0.004], radius: 0.013}, {a: [0.009, -0.084, -0.004], b: [0.009, -0.016, -0.004], radius: 0.013}, {a: [0.018, -0.084, -0.004], b: [0.018, -0.016, -0.004], radius: 0.013}, {a: [0.027, -0.084, -0.004], b: [0.027, -0.016, -0.004], radius: 0.013}]}  # bone frame, rest
   - name: rightThumbMetacarpal
     parent: rightHand
     head: [-0.001, -0.798, 1.046]
     tail: [0.02915, -0.835687, 1.032935]
     dofs:
       - {name: opposition, axis: [0, 1, 0], min_deg: -15, max_deg: 75, posture_key: thumbMetacarpal}
-    collision: {capsule: {a: [0.011294, -0.003985, -0.00341], b: [0.018475, -0.023048, -0.007357], radius: 0.023764}}  # bone frame, rest
+    collision: {capsule: {a: [0.011294, -0.003985, -0.00341], b: [0.018475, -0.023048, -0.007357], radius: 0.023764}, capsules: [{a: [0, 0, 0], b: [0.03015, -0.037687, -0.013065], radius: 0.0135}]}  # bone frame, rest
   - name: rightThumbProximal
     parent: rightThumbMetacarpal
     head: [0.02915, -0.835687, 1.032935]
     tail: [0.050857, -0.862822, 1.023528]
     dofs:
       - {name: flexion, axis: [0, 0, -1], min_deg: -10, max_deg: 60, posture_key: thumbProximal}
-    collision: {capsule: {a: [0.000991, -0.000205, -0.000693], b: [0.017346, -0.022283, -0.007375], radius: 0.013375}}  # bone frame, rest
+    collision: {capsule: {a: [0.000991, -0.000205, -0.000693], b: [0.017346, -0.022283, -0.007375], radius: 0.013375}, capsules: [{a: [0, 0, 0], b: [0.021708, -0.027135, -0.009407], radius: 0.0115}]}  # bone frame, rest
   - name: rightThumbDistal
     parent: rightThumbProximal
     head: [0.050857, -0.862822, 1.023528]
     tail: [0.068947, -0.885434, 1.01569]
     dofs:
       - {name: flexion, axis: [0, 0, -1], min_deg: -15, max_deg: 80, posture_key: thumbDistal}
-    collision: {capsule: {a: [0.000237, -0.000277, -0.000507], b: [0.016188, -0.020296, -0.007111], radius: 0.011878}}  # bone frame, rest
+    collision: {capsule: {a: [0.000237, -0.000277, -0.000507], b: [0.016188, -0.020296, -0.007111], radius: 0.011878}, capsules: [{a: [0, 0, 0], b: [0.01809, -0.022612, -0.007839], radius: 0.0105}]}  # bone frame, rest
   - name: rightIndexProximal
     parent: rightHand
     head: [0.002, -0.86, 1.058]
@@ -269,21 +269,21 @@ bones:
     dofs:
       - {name: spread, axis: [0, 0, 1], min_deg: -20, max_deg: 20, posture_key: indexSpread}
       - {name: flexion, axis: [0.994522, 0.104528, 0], min_deg: -20, max_deg: 90, posture_key: indexProximal}
-    collision: {capsule: {a: [0.003184, -0.03518, 0.000139], b: [0.003132, -0.002301, -0.001482], radius: 0.01375}}  # bone frame, rest
+    collision: {capsule: {a: [0.003184, -0.03518, 0.000139], b: [0.003132, -0.002301, -0.001482], radius: 0.01375}, capsules: [{a: [0, 0, 0], b: [0.004704, -0.044753, 0], radius: 0.0094}]}  # bone frame, rest
   - name: rightIndexIntermediate
     parent: rightIndexProximal
     head: [0.006704, -0.904753, 1.058]
     tail: [0.009422, -0.930611, 1.058]
     dofs:
       - {name: flexion, axis: [0.994522, 0.104528, 0], min_deg: 0, max_deg: 110, posture_key: indexIntermediate}
-    collision: {capsule: {a: [-0.00034, -0.00134, -0.000978], b: [0.003149, -0.020181, 0.001247], radius: 0.010531}}  # bone frame, rest
+    collision: {capsule: {a: [-0.00034, -0.00134, -0.000978], b: [0.003149, -0.020181, 0.001247], radius: 0.010531}, capsules: [{a: [0, 0, 0], b: [0.002718, -0.025858, 0], radius: 0.0086}]}  # bone frame, rest
   - name: rightIndexDistal
     parent: rightIndexIntermediate
     head: [0.009422, -0.930611, 1.058]
     tail: [0.011617, -0.951496, 1.058]
     dofs:
       - {name: flexion, axis: [0.994522, 0.104528, 0], min_deg: -5, max_deg: 80, posture_key: indexDistal}
-    collision: {capsule: {a: [-0.000284, -0.002378, 0.000512], b: [0.002013, -0.018754, -0.000003], radius: 0.009149}}  # bone frame, rest
+    collision: {capsule: {a: [-0.000284, -0.002378, 0.000512], b: [0.002013, -0.018754, -0.000003], radius: 0.009149}, capsules: [{a: [0, 0, 0], b: [0.002195, -0.020885, 0], radius: 0.0078}]}  # bone frame, rest
   - name: rightMiddleProximal
     parent: rightHand
     head: [-0.017, -0.86, 1.06]
@@ -291,21 +291,21 @@ bones:
     dofs:
       - {name: spread, axis: [0, 0, 1], min_deg: -20, max_deg: 20, posture_key: middleSpread}
       - {name: flexion, axis: [0.999848, 0.017452, 0], min_deg: -20, max_deg: 90, posture_key: middleProximal}
-    collision: {capsule: {a: [-0.00064, -0.000065, 0.000073], b: [0.000558, -0.036923, 0.000969], radius: 0.014038}}  # bone frame, rest
+    collision: {capsule: {a: [-0.00064, -0.000065, 0.000073], b: [0.000558, -0.036923, 0.000969], radius: 0.014038}, capsules: [{a: [0, 0, 0], b: [0.00082, -0.046993, 0], radius: 0.0097}]}  # bone frame, rest
   - name: rightMiddleIntermediate
     parent: rightMiddleProximal
     head: [-0.01618, -0.906993, 1.06]
     tail: [-0.015691, -0.934989, 1.06]
     dofs:
       - {name: flexion, axis: [0.999848, 0.017452, 0], min_deg: 0, max_deg: 110, posture_key: middleIntermediate}
-    collision: {capsule: {a: [0.000297, -0.001292, 0.000082], b: [-0.000212, -0.02663, -0.000667], radius: 0.009821}}  # bone frame, rest
+    collision: {capsule: {a: [0.000297, -0.001292, 0.000082], b: [-0.000212, -0.02663, -0.000667], radius: 0.009821}, capsules: [{a: [0, 0, 0], b: [0.000489, -0.027996, 0], radius: 0.0088}]}  # bone frame, rest
   - name: rightMiddleDistal
     parent: rightMiddleIntermediate
     head: [-0.015691, -0.934989, 1.06]
     tail: [-0.015325, -0.955985, 1.06]
     dofs:
       - {name: flexion, axis: [0.999848, 0.017452, 0], min_deg: -5, max_deg: 80, posture_key: middleDistal}
-    collision: {capsule: {a: [0.000201, -0.017892, -0.000185], b: [0.00077, -0.001776, -0.001232], radius: 0.010164}}  # bone frame, rest
+    collision: {capsule: {a: [0.000201, -0.017892, -0.000185], b: [0.00077, -0.001776, -0.001232], radius: 0.010164}, capsules: [{a: [0, 0, 0], b: [0.000367, -0.020997, 0], radius: 0.008}]}  # bone frame, rest
   - name: rightRingProximal
     parent: rightHand
     head: [-0.036, -0.855, 1.058]
@@ -313,21 +313,21 @@ bones:
     dofs:
       - {name: spread, axis: [0, 0, 1], min_deg: -20, max_deg: 20, posture_key: ringSpread}
       - {name: flexion, axis: [0.996195, -0.087156, 0], min_deg: -20, max_deg: 90, posture_key: ringProximal}
-    collision: {capsule: {a: [-0.002937, -0.03078, 0.000221], b: [0.00006, -0.002265, -0.00065], radius: 0.015235}}  # bone frame, rest
+    collision: {capsule: {a: [-0.002937, -0.03078, 0.000221], b: [0.00006, -0.002265, -0.00065], radius: 0.015235}, capsules: [{a: [0, 0, 0], b: [-0.003748, -0.042836, 0], radius: 0.0092}]}  # bone frame, rest
   - name: rightRingIntermediate
     parent: rightRingProximal
     head: [-0.039748, -0.897836, 1.058]
     tail: [-0.042101, -0.924734, 1.058]
     dofs:
       - {name: flexion, axis: [0.996195, -0.087156, 0], min_deg: 0, max_deg: 110, posture_key: ringIntermediate}
-    collision: {capsule: {a: [-0.002999, -0.023844, 0.000617], b: [0.000436, -0.000779, 0.000211], radius: 0.009479}}  # bone frame, rest
+    collision: {capsule: {a: [-0.002999, -0.023844, 0.000617], b: [0.000436, -0.000779, 0.000211], radius: 0.009479}, capsules: [{a: [0, 0, 0], b: [-0.002353, -0.026897, 0], radius: 0.0083}]}  # bone frame, rest
   - name: rightRingDistal
     parent: rightRingIntermediate
     head: [-0.042101, -0.924734, 1.058]
     tail: [-0.043844, -0.944658, 1.058]
     dofs:
       - {name: flexion, axis: [0.996195, -0.087156, 0], min_deg: -5, max_deg: 80, posture_key: ringDistal}
-    collision: {capsule: {a: [-0.001399, -0.017509, -0.000341], b: [0.00039, -0.000382, 0.000855], radius: 0.009163}}  # bone frame, rest
+    collision: {capsule: {a: [-0.001399, -0.017509, -0.000341], b: [0.00039, -0.000382, 0.000855], radius: 0.009163}, capsules: [{a: [0, 0, 0], b: [-0.001743, -0.019924, 0], radius: 0.0075}]}  # bone frame, rest
   - name: rightLittleProximal
     parent: rightHand
     head: [-0.054, -0.847, 1.055]
@@ -335,21 +335,21 @@ bones:
     dofs:
       - {name: spread, axis: [0, 0, 1], min_deg: -20, max_deg: 20, posture_key: littleSpread}
       - {name: flexion, axis: [0.978148, -0.207912, 0], min_deg: -20, max_deg: 90, posture_key: littleProximal}
-    collision: {capsule: {a: [-0.005028, -0.007838, -0.001103], b: [-0.004596, -0.017587, 0.000014], radius: 0.017757}}  # bone frame, rest
+    collision: {capsule: {a: [-0.005028, -0.007838, -0.001103], b: [-0.004596, -0.017587, 0.000014], radius: 0.017757}, capsules: [{a: [0, 0, 0], b: [-0.007069, -0.033257, 0], radius: 0.0082}]}  # bone frame, rest
   - name: rightLittleIntermediate
     parent: rightLittleProximal
     head: [-0.061069, -0.880257, 1.055]
     tail: [-0.065435, -0.900798, 1.055]
     dofs:
       - {name: flexion, axis: [0.978148, -0.207912, 0], min_deg: 0, max_deg: 110, posture_key: littleIntermediate}
-    collision: {capsule: {a: [-0.00346, -0.01653, 0], b: [-0.000435, -0.000807, 0], radius: 0.008306}}  # bone frame, rest
+    collision: {capsule: {a: [-0.00346, -0.01653, 0], b: [-0.000435, -0.000807, 0], radius: 0.008306}, capsules: [{a: [0, 0, 0], b: [-0.004366, -0.020541, 0], radius: 0.0074}]}  # bone frame, rest
   - name: rightLittleDistal
     parent: rightLittleIntermediate
     head: [-0.065435, -0.900798, 1.055]
     tail: [-0.069385, -0.919383, 1.055]
     dofs:
       - {name: flexion, axis: [0.978148, -0.207912, 0], min_deg: -5, max_deg: 80, posture_key: littleDistal}
-    collision: {capsule: {a: [-0.00097, -0.002243, 0], b: [-0.003026, -0.01685, 0], radius: 0.007912}}  # bone frame, rest
+    collision: {capsule: {a: [-0.00097, -0.002243, 0], b: [-0.003026, -0.01685, 0], radius: 0.007912}, capsules: [{a: [0, 0, 0], b: [-0.00395, -0.018585, 0], radius: 0.0068}]}  # bone frame, rest
   - name: rightUpperLeg
     parent: hips
     head: [0.02, -0.09, 0.555]

@@ -4,1625 +4,977 @@ asset: bar.glb
 frame: object frame, Z up, X forward, origin at the bottom centre of the bounding box, metres
 poses: object_from_effector; left_hand/right_hand = that hand bone's frame (../human/human.rig.yaml), gripper = link 'tool' of ../robots/arm6/arm6.urdf
 rule: "power grasps at the red end, the centre and the blue end (2 stations each) x 6 directions round the bar x thumb towards +X/-X, per hand; gripper at the same stations x 6 directions"
-counts: {total: 180, one_arm: 180, two_arm: 0, three_arm: 0}
+counts: {total: 108, one_arm: 108, two_arm: 0, three_arm: 0}
 grasps:
   - id: 0
     class: one_arm
     family: wrap_red_end
     effectors:
       - effector: left_hand
-        position: [0.34, 0.032, 0.065]
+        position: [0.34, 0.0267, 0.125]
         orientation_wxyz: [0.707106781, -0.707106781, 0, 0]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: 1.309, thumbProximal: 0.5663, thumbDistal: 0.2375, indexProximal: 0.0175, indexSpread: 0, indexIntermediate: 1.7575, indexDistal: 0.115, middleProximal: 0.1175, middleSpread: 0, middleIntermediate: 1.7275, middleDistal: 0.23, ringProximal: 0.0225, ringSpread: 0, ringIntermediate: 1.485, ringDistal: 0.525, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.515, littleDistal: 1.205}
   - id: 1
     class: one_arm
     family: wrap_red_end
     effectors:
       - effector: left_hand
-        position: [0.34, 0.032, -0.035]
+        position: [0.34, 0.046967, -0.085]
         orientation_wxyz: [0, 0, 0.707106781, 0.707106781]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0.1175, indexProximal: 0.9088, indexSpread: 0, indexIntermediate: 0.595, indexDistal: 1.3963, middleProximal: 0.8963, middleSpread: 0, middleIntermediate: 0.625, middleDistal: 1.3841, ringProximal: 0.7788, ringSpread: 0, ringIntermediate: 0.455, ringDistal: 1.3963, littleProximal: 0.6288, littleSpread: 0, littleIntermediate: 0, littleDistal: 1.1675}
   - id: 2
     class: one_arm
     family: wrap_red_end
     effectors:
       - effector: left_hand
-        position: [0.34, -0.012728, 0.072983]
+        position: [0.34, -0.058902, 0.111661]
         orientation_wxyz: [0.923879533, -0.382683432, 0, 0]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: 1.309, thumbProximal: 0.5663, thumbDistal: 0.2375, indexProximal: 0.0175, indexSpread: 0, indexIntermediate: 1.7575, indexDistal: 0.115, middleProximal: 0.1175, middleSpread: 0, middleIntermediate: 1.7275, middleDistal: 0.23, ringProximal: 0.0225, ringSpread: 0, ringIntermediate: 1.485, ringDistal: 0.525, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.515, littleDistal: 1.205}
   - id: 3
     class: one_arm
     family: wrap_red_end
     effectors:
       - effector: left_hand
-        position: [0.34, 0.057983, 0.002272]
+        position: [0.34, 0.103921, -0.0225]
         orientation_wxyz: [0, 0, 0.382683432, 0.923879533]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0.1175, indexProximal: 0.9088, indexSpread: 0, indexIntermediate: 0.595, indexDistal: 1.3963, middleProximal: 0.8963, middleSpread: 0, middleIntermediate: 0.625, middleDistal: 1.3841, ringProximal: 0.7788, ringSpread: 0, ringIntermediate: 0.455, ringDistal: 1.3963, littleProximal: 0.6288, littleSpread: 0, littleIntermediate: 0, littleDistal: 1.1675}
   - id: 4
     class: one_arm
     family: wrap_red_end
     effectors:
       - effector: left_hand
-        position: [0.34, -0.05, 0.047]
+        position: [0.34, -0.11, 0.041703]
         orientation_wxyz: [1, 0, 0, 0]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: 1.309, thumbProximal: 0.5663, thumbDistal: 0.2375, indexProximal: 0.0175, indexSpread: 0, indexIntermediate: 1.7575, indexDistal: 0.115, middleProximal: 0.1175, middleSpread: 0, middleIntermediate: 1.7275, middleDistal: 0.23, ringProximal: 0.0225, ringSpread: 0, ringIntermediate: 1.485, ringDistal: 0.525, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.515, littleDistal: 1.205}
   - id: 5
     class: one_arm
     family: wrap_red_end
     effectors:
       - effector: left_hand
-        position: [0.34, 0.05, 0.047]
+        position: [0.34, 0.1, 0.061967]
         orientation_wxyz: [0, 0, 0, 1]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0.1175, indexProximal: 0.9088, indexSpread: 0, indexIntermediate: 0.595, indexDistal: 1.3963, middleProximal: 0.8963, middleSpread: 0, middleIntermediate: 0.625, middleDistal: 1.3841, ringProximal: 0.7788, ringSpread: 0, ringIntermediate: 0.455, ringDistal: 1.3963, littleProximal: 0.6288, littleSpread: 0, littleIntermediate: 0, littleDistal: 1.1675}
   - id: 6
     class: one_arm
     family: wrap_red_end
     effectors:
       - effector: left_hand
-        position: [0.34, -0.057983, 0.002272]
+        position: [0.34, -0.096661, -0.043902]
         orientation_wxyz: [0.923879533, 0.382683432, 0, 0]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: 1.309, thumbProximal: 0.5663, thumbDistal: 0.2375, indexProximal: 0.0175, indexSpread: 0, indexIntermediate: 1.7575, indexDistal: 0.115, middleProximal: 0.1175, middleSpread: 0, middleIntermediate: 1.7275, middleDistal: 0.23, ringProximal: 0.0225, ringSpread: 0, ringIntermediate: 1.485, ringDistal: 0.525, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.515, littleDistal: 1.205}
   - id: 7
     class: one_arm
     family: wrap_red_end
     effectors:
       - effector: left_hand
-        position: [0.34, 0.012728, 0.072983]
+        position: [0.34, 0.0375, 0.118921]
         orientation_wxyz: [0, 0, -0.382683432, 0.923879533]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0.1175, indexProximal: 0.9088, indexSpread: 0, indexIntermediate: 0.595, indexDistal: 1.3963, middleProximal: 0.8963, middleSpread: 0, middleIntermediate: 0.625, middleDistal: 1.3841, ringProximal: 0.7788, ringSpread: 0, ringIntermediate: 0.455, ringDistal: 1.3963, littleProximal: 0.6288, littleSpread: 0, littleIntermediate: 0, littleDistal: 1.1675}
   - id: 8
     class: one_arm
     family: wrap_red_end
     effectors:
       - effector: left_hand
-        position: [0.34, -0.032, -0.035]
+        position: [0.34, -0.0267, -0.095]
         orientation_wxyz: [0.707106781, 0.707106781, 0, 0]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: 1.309, thumbProximal: 0.5663, thumbDistal: 0.2375, indexProximal: 0.0175, indexSpread: 0, indexIntermediate: 1.7575, indexDistal: 0.115, middleProximal: 0.1175, middleSpread: 0, middleIntermediate: 1.7275, middleDistal: 0.23, ringProximal: 0.0225, ringSpread: 0, ringIntermediate: 1.485, ringDistal: 0.525, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.515, littleDistal: 1.205}
   - id: 9
     class: one_arm
     family: wrap_red_end
     effectors:
       - effector: left_hand
-        position: [0.34, -0.032, 0.065]
+        position: [0.34, -0.046967, 0.115]
         orientation_wxyz: [0, 0, -0.707106781, 0.707106781]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0.1175, indexProximal: 0.9088, indexSpread: 0, indexIntermediate: 0.595, indexDistal: 1.3963, middleProximal: 0.8963, middleSpread: 0, middleIntermediate: 0.625, middleDistal: 1.3841, ringProximal: 0.7788, ringSpread: 0, ringIntermediate: 0.455, ringDistal: 1.3963, littleProximal: 0.6288, littleSpread: 0, littleIntermediate: 0, littleDistal: 1.1675}
   - id: 10
     class: one_arm
     family: wrap_red_end
     effectors:
       - effector: left_hand
-        position: [0.34, 0.05, -0.017]
+        position: [0.34, 0.11, -0.011703]
         orientation_wxyz: [0, 1, 0, 0]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: 1.309, thumbProximal: 0.5663, thumbDistal: 0.2375, indexProximal: 0.0175, indexSpread: 0, indexIntermediate: 1.7575, indexDistal: 0.115, middleProximal: 0.1175, middleSpread: 0, middleIntermediate: 1.7275, middleDistal: 0.23, ringProximal: 0.0225, ringSpread: 0, ringIntermediate: 1.485, ringDistal: 0.525, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.515, littleDistal: 1.205}
   - id: 11
     class: one_arm
     family: wrap_red_end
     effectors:
       - effector: left_hand
-        position: [0.34, -0.05, -0.017]
+        position: [0.34, -0.1, -0.031967]
         orientation_wxyz: [0, 0, 1, 0]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0.1175, indexProximal: 0.9088, indexSpread: 0, indexIntermediate: 0.595, indexDistal: 1.3963, middleProximal: 0.8963, middleSpread: 0, middleIntermediate: 0.625, middleDistal: 1.3841, ringProximal: 0.7788, ringSpread: 0, ringIntermediate: 0.455, ringDistal: 1.3963, littleProximal: 0.6288, littleSpread: 0, littleIntermediate: 0, littleDistal: 1.1675}
   - id: 12
     class: one_arm
     family: wrap_red_end
     effectors:
       - effector: left_hand
-        position: [0.38, 0.032, 0.065]
+        position: [0.38, 0.0282, 0.125]
         orientation_wxyz: [0.707106781, -0.707106781, 0, 0]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: 1.309, thumbProximal: 0.5225, thumbDistal: 0.275, indexProximal: 0.43, indexSpread: 0, indexIntermediate: 1.9199, indexDistal: 0.635, middleProximal: 0.19, middleSpread: 0, middleIntermediate: 1.6538, middleDistal: 0.3197, ringProximal: 0.0925, ringSpread: 0, ringIntermediate: 1.4025, ringDistal: 0.645, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.49, littleDistal: 1.1225}
   - id: 13
     class: one_arm
     family: wrap_red_end
     effectors:
       - effector: left_hand
-        position: [0.38, 0.032, -0.035]
-        orientation_wxyz: [0, 0, 0.707106781, 0.707106781]
+        position: [0.38, -0.057841, 0.112722]
+        orientation_wxyz: [0.923879533, -0.382683432, 0, 0]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: 1.309, thumbProximal: 0.5225, thumbDistal: 0.275, indexProximal: 0.43, indexSpread: 0, indexIntermediate: 1.9199, indexDistal: 0.635, middleProximal: 0.19, middleSpread: 0, middleIntermediate: 1.6538, middleDistal: 0.3197, ringProximal: 0.0925, ringSpread: 0, ringIntermediate: 1.4025, ringDistal: 0.645, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.49, littleDistal: 1.1225}
   - id: 14
     class: one_arm
     family: wrap_red_end
     effectors:
       - effector: left_hand
-        position: [0.38, -0.012728, 0.072983]
-        orientation_wxyz: [0.923879533, -0.382683432, 0, 0]
+        position: [0.38, -0.11, 0.043203]
+        orientation_wxyz: [1, 0, 0, 0]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: 1.309, thumbProximal: 0.5225, thumbDistal: 0.275, indexProximal: 0.43, indexSpread: 0, indexIntermediate: 1.9199, indexDistal: 0.635, middleProximal: 0.19, middleSpread: 0, middleIntermediate: 1.6538, middleDistal: 0.3194, ringProximal: 0.0925, ringSpread: 0, ringIntermediate: 1.4025, ringDistal: 0.645, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.49, littleDistal: 1.1225}
   - id: 15
     class: one_arm
     family: wrap_red_end
     effectors:
       - effector: left_hand
-        position: [0.38, 0.057983, 0.002272]
-        orientation_wxyz: [0, 0, 0.382683432, 0.923879533]
+        position: [0.38, -0.097722, -0.042841]
+        orientation_wxyz: [0.923879533, 0.382683432, 0, 0]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: 1.309, thumbProximal: 0.5225, thumbDistal: 0.275, indexProximal: 0.43, indexSpread: 0, indexIntermediate: 1.9199, indexDistal: 0.635, middleProximal: 0.19, middleSpread: 0, middleIntermediate: 1.6538, middleDistal: 0.3197, ringProximal: 0.0925, ringSpread: 0, ringIntermediate: 1.4025, ringDistal: 0.645, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.49, littleDistal: 1.1225}
   - id: 16
     class: one_arm
     family: wrap_red_end
     effectors:
       - effector: left_hand
-        position: [0.38, -0.05, 0.047]
-        orientation_wxyz: [1, 0, 0, 0]
+        position: [0.38, -0.0282, -0.095]
+        orientation_wxyz: [0.707106781, 0.707106781, 0, 0]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: 1.309, thumbProximal: 0.5225, thumbDistal: 0.275, indexProximal: 0.43, indexSpread: 0, indexIntermediate: 1.9199, indexDistal: 0.635, middleProximal: 0.19, middleSpread: 0, middleIntermediate: 1.6538, middleDistal: 0.3197, ringProximal: 0.0925, ringSpread: 0, ringIntermediate: 1.4025, ringDistal: 0.645, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.49, littleDistal: 1.1225}
   - id: 17
     class: one_arm
     family: wrap_red_end
     effectors:
       - effector: left_hand
-        position: [0.38, 0.05, 0.047]
-        orientation_wxyz: [0, 0, 0, 1]
+        position: [0.38, 0.11, -0.0132]
+        orientation_wxyz: [0, 1, 0, 0]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: 1.309, thumbProximal: 0.5225, thumbDistal: 0.275, indexProximal: 0.43, indexSpread: 0, indexIntermediate: 1.9199, indexDistal: 0.635, middleProximal: 0.19, middleSpread: 0, middleIntermediate: 1.6538, middleDistal: 0.3197, ringProximal: 0.0925, ringSpread: 0, ringIntermediate: 1.4025, ringDistal: 0.645, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.49, littleDistal: 1.1225}
   - id: 18
     class: one_arm
-    family: wrap_red_end
+    family: wrap_blue_end
     effectors:
       - effector: left_hand
-        position: [0.38, -0.057983, 0.002272]
-        orientation_wxyz: [0.923879533, 0.382683432, 0, 0]
+        position: [-0.38, 0.0282, -0.095]
+        orientation_wxyz: [0, 0, 0.707106781, 0.707106781]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: 1.309, thumbProximal: 0.5225, thumbDistal: 0.275, indexProximal: 0.43, indexSpread: 0, indexIntermediate: 1.9199, indexDistal: 0.635, middleProximal: 0.19, middleSpread: 0, middleIntermediate: 1.6538, middleDistal: 0.3197, ringProximal: 0.0925, ringSpread: 0, ringIntermediate: 1.4025, ringDistal: 0.645, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.49, littleDistal: 1.1225}
   - id: 19
     class: one_arm
-    family: wrap_red_end
+    family: wrap_blue_end
     effectors:
       - effector: left_hand
-        position: [0.38, 0.012728, 0.072983]
-        orientation_wxyz: [0, 0, -0.382683432, 0.923879533]
+        position: [-0.38, 0.097722, -0.042841]
+        orientation_wxyz: [0, 0, 0.382683432, 0.923879533]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: 1.309, thumbProximal: 0.5225, thumbDistal: 0.275, indexProximal: 0.43, indexSpread: 0, indexIntermediate: 1.9199, indexDistal: 0.635, middleProximal: 0.19, middleSpread: 0, middleIntermediate: 1.6538, middleDistal: 0.3197, ringProximal: 0.0925, ringSpread: 0, ringIntermediate: 1.4025, ringDistal: 0.645, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.49, littleDistal: 1.1225}
   - id: 20
     class: one_arm
-    family: wrap_red_end
+    family: wrap_blue_end
     effectors:
       - effector: left_hand
-        position: [0.38, -0.032, -0.035]
-        orientation_wxyz: [0.707106781, 0.707106781, 0, 0]
+        position: [-0.38, 0.11, 0.043203]
+        orientation_wxyz: [0, 0, 0, 1]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: 1.309, thumbProximal: 0.5225, thumbDistal: 0.275, indexProximal: 0.43, indexSpread: 0, indexIntermediate: 1.9199, indexDistal: 0.635, middleProximal: 0.19, middleSpread: 0, middleIntermediate: 1.6538, middleDistal: 0.3194, ringProximal: 0.0925, ringSpread: 0, ringIntermediate: 1.4025, ringDistal: 0.645, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.49, littleDistal: 1.1225}
   - id: 21
     class: one_arm
-    family: wrap_red_end
+    family: wrap_blue_end
     effectors:
       - effector: left_hand
-        position: [0.38, -0.032, 0.065]
-        orientation_wxyz: [0, 0, -0.707106781, 0.707106781]
+        position: [-0.38, 0.057841, 0.112722]
+        orientation_wxyz: [0, 0, -0.382683432, 0.923879533]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: 1.309, thumbProximal: 0.5225, thumbDistal: 0.275, indexProximal: 0.43, indexSpread: 0, indexIntermediate: 1.9199, indexDistal: 0.635, middleProximal: 0.19, middleSpread: 0, middleIntermediate: 1.6538, middleDistal: 0.3197, ringProximal: 0.0925, ringSpread: 0, ringIntermediate: 1.4025, ringDistal: 0.645, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.49, littleDistal: 1.1225}
   - id: 22
     class: one_arm
-    family: wrap_red_end
+    family: wrap_blue_end
     effectors:
       - effector: left_hand
-        position: [0.38, 0.05, -0.017]
-        orientation_wxyz: [0, 1, 0, 0]
+        position: [-0.38, -0.0282, 0.125]
+        orientation_wxyz: [0, 0, -0.707106781, 0.707106781]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: 1.309, thumbProximal: 0.5225, thumbDistal: 0.275, indexProximal: 0.43, indexSpread: 0, indexIntermediate: 1.9199, indexDistal: 0.635, middleProximal: 0.19, middleSpread: 0, middleIntermediate: 1.6538, middleDistal: 0.3197, ringProximal: 0.0925, ringSpread: 0, ringIntermediate: 1.4025, ringDistal: 0.645, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.49, littleDistal: 1.1225}
   - id: 23
     class: one_arm
-    family: wrap_red_end
+    family: wrap_blue_end
     effectors:
       - effector: left_hand
-        position: [0.38, -0.05, -0.017]
+        position: [-0.38, -0.11, -0.0132]
         orientation_wxyz: [0, 0, 1, 0]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: 1.309, thumbProximal: 0.5225, thumbDistal: 0.275, indexProximal: 0.43, indexSpread: 0, indexIntermediate: 1.9199, indexDistal: 0.635, middleProximal: 0.19, middleSpread: 0, middleIntermediate: 1.6538, middleDistal: 0.3197, ringProximal: 0.0925, ringSpread: 0, ringIntermediate: 1.4025, ringDistal: 0.645, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.49, littleDistal: 1.1225}
   - id: 24
     class: one_arm
-    family: wrap_centre
+    family: wrap_blue_end
     effectors:
       - effector: left_hand
-        position: [-0.03, 0.032, 0.065]
+        position: [-0.34, 0.046967, 0.115]
         orientation_wxyz: [0.707106781, -0.707106781, 0, 0]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0.1175, indexProximal: 0.9088, indexSpread: 0, indexIntermediate: 0.595, indexDistal: 1.3963, middleProximal: 0.8963, middleSpread: 0, middleIntermediate: 0.625, middleDistal: 1.3841, ringProximal: 0.7788, ringSpread: 0, ringIntermediate: 0.455, ringDistal: 1.3963, littleProximal: 0.6288, littleSpread: 0, littleIntermediate: 0, littleDistal: 1.1675}
   - id: 25
     class: one_arm
-    family: wrap_centre
+    family: wrap_blue_end
     effectors:
       - effector: left_hand
-        position: [-0.03, 0.032, -0.035]
+        position: [-0.34, 0.0267, -0.095]
         orientation_wxyz: [0, 0, 0.707106781, 0.707106781]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: 1.309, thumbProximal: 0.5663, thumbDistal: 0.2375, indexProximal: 0.0175, indexSpread: 0, indexIntermediate: 1.7575, indexDistal: 0.115, middleProximal: 0.1175, middleSpread: 0, middleIntermediate: 1.7275, middleDistal: 0.23, ringProximal: 0.0225, ringSpread: 0, ringIntermediate: 1.485, ringDistal: 0.525, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.515, littleDistal: 1.205}
   - id: 26
     class: one_arm
-    family: wrap_centre
+    family: wrap_blue_end
     effectors:
       - effector: left_hand
-        position: [-0.03, -0.012728, 0.072983]
+        position: [-0.34, -0.0375, 0.118921]
         orientation_wxyz: [0.923879533, -0.382683432, 0, 0]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0.1175, indexProximal: 0.9088, indexSpread: 0, indexIntermediate: 0.595, indexDistal: 1.3963, middleProximal: 0.8963, middleSpread: 0, middleIntermediate: 0.625, middleDistal: 1.3841, ringProximal: 0.7788, ringSpread: 0, ringIntermediate: 0.455, ringDistal: 1.3963, littleProximal: 0.6288, littleSpread: 0, littleIntermediate: 0, littleDistal: 1.1675}
   - id: 27
     class: one_arm
-    family: wrap_centre
+    family: wrap_blue_end
     effectors:
       - effector: left_hand
-        position: [-0.03, 0.057983, 0.002272]
+        position: [-0.34, 0.096661, -0.043902]
         orientation_wxyz: [0, 0, 0.382683432, 0.923879533]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: 1.309, thumbProximal: 0.5663, thumbDistal: 0.2375, indexProximal: 0.0175, indexSpread: 0, indexIntermediate: 1.7575, indexDistal: 0.115, middleProximal: 0.1175, middleSpread: 0, middleIntermediate: 1.7275, middleDistal: 0.23, ringProximal: 0.0225, ringSpread: 0, ringIntermediate: 1.485, ringDistal: 0.525, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.515, littleDistal: 1.205}
   - id: 28
     class: one_arm
-    family: wrap_centre
+    family: wrap_blue_end
     effectors:
       - effector: left_hand
-        position: [-0.03, -0.05, 0.047]
+        position: [-0.34, -0.1, 0.061967]
         orientation_wxyz: [1, 0, 0, 0]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0.1175, indexProximal: 0.9088, indexSpread: 0, indexIntermediate: 0.595, indexDistal: 1.3963, middleProximal: 0.8963, middleSpread: 0, middleIntermediate: 0.625, middleDistal: 1.3841, ringProximal: 0.7788, ringSpread: 0, ringIntermediate: 0.455, ringDistal: 1.3963, littleProximal: 0.6288, littleSpread: 0, littleIntermediate: 0, littleDistal: 1.1675}
   - id: 29
     class: one_arm
-    family: wrap_centre
+    family: wrap_blue_end
     effectors:
       - effector: left_hand
-        position: [-0.03, 0.05, 0.047]
+        position: [-0.34, 0.11, 0.041703]
         orientation_wxyz: [0, 0, 0, 1]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: 1.309, thumbProximal: 0.5663, thumbDistal: 0.2375, indexProximal: 0.0175, indexSpread: 0, indexIntermediate: 1.7575, indexDistal: 0.115, middleProximal: 0.1175, middleSpread: 0, middleIntermediate: 1.7275, middleDistal: 0.23, ringProximal: 0.0225, ringSpread: 0, ringIntermediate: 1.485, ringDistal: 0.525, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.515, littleDistal: 1.205}
   - id: 30
     class: one_arm
-    family: wrap_centre
+    family: wrap_blue_end
     effectors:
       - effector: left_hand
-        position: [-0.03, -0.057983, 0.002272]
+        position: [-0.34, -0.103921, -0.0225]
         orientation_wxyz: [0.923879533, 0.382683432, 0, 0]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0.1175, indexProximal: 0.9088, indexSpread: 0, indexIntermediate: 0.595, indexDistal: 1.3963, middleProximal: 0.8963, middleSpread: 0, middleIntermediate: 0.625, middleDistal: 1.3841, ringProximal: 0.7788, ringSpread: 0, ringIntermediate: 0.455, ringDistal: 1.3963, littleProximal: 0.6288, littleSpread: 0, littleIntermediate: 0, littleDistal: 1.1675}
   - id: 31
     class: one_arm
-    family: wrap_centre
+    family: wrap_blue_end
     effectors:
       - effector: left_hand
-        position: [-0.03, 0.012728, 0.072983]
+        position: [-0.34, 0.058902, 0.111661]
         orientation_wxyz: [0, 0, -0.382683432, 0.923879533]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: 1.309, thumbProximal: 0.5663, thumbDistal: 0.2375, indexProximal: 0.0175, indexSpread: 0, indexIntermediate: 1.7575, indexDistal: 0.115, middleProximal: 0.1175, middleSpread: 0, middleIntermediate: 1.7275, middleDistal: 0.23, ringProximal: 0.0225, ringSpread: 0, ringIntermediate: 1.485, ringDistal: 0.525, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.515, littleDistal: 1.205}
   - id: 32
     class: one_arm
-    family: wrap_centre
+    family: wrap_blue_end
     effectors:
       - effector: left_hand
-        position: [-0.03, -0.032, -0.035]
+        position: [-0.34, -0.046967, -0.085]
         orientation_wxyz: [0.707106781, 0.707106781, 0, 0]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0.1175, indexProximal: 0.9088, indexSpread: 0, indexIntermediate: 0.595, indexDistal: 1.3963, middleProximal: 0.8963, middleSpread: 0, middleIntermediate: 0.625, middleDistal: 1.3841, ringProximal: 0.7788, ringSpread: 0, ringIntermediate: 0.455, ringDistal: 1.3963, littleProximal: 0.6288, littleSpread: 0, littleIntermediate: 0, littleDistal: 1.1675}
   - id: 33
     class: one_arm
-    family: wrap_centre
+    family: wrap_blue_end
     effectors:
       - effector: left_hand
-        position: [-0.03, -0.032, 0.065]
+        position: [-0.34, -0.0267, 0.125]
         orientation_wxyz: [0, 0, -0.707106781, 0.707106781]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: 1.309, thumbProximal: 0.5663, thumbDistal: 0.2375, indexProximal: 0.0175, indexSpread: 0, indexIntermediate: 1.7575, indexDistal: 0.115, middleProximal: 0.1175, middleSpread: 0, middleIntermediate: 1.7275, middleDistal: 0.23, ringProximal: 0.0225, ringSpread: 0, ringIntermediate: 1.485, ringDistal: 0.525, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.515, littleDistal: 1.205}
   - id: 34
     class: one_arm
-    family: wrap_centre
+    family: wrap_blue_end
     effectors:
       - effector: left_hand
-        position: [-0.03, 0.05, -0.017]
+        position: [-0.34, 0.1, -0.031967]
         orientation_wxyz: [0, 1, 0, 0]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0.1175, indexProximal: 0.9088, indexSpread: 0, indexIntermediate: 0.595, indexDistal: 1.3963, middleProximal: 0.8963, middleSpread: 0, middleIntermediate: 0.625, middleDistal: 1.3841, ringProximal: 0.7788, ringSpread: 0, ringIntermediate: 0.455, ringDistal: 1.3963, littleProximal: 0.6288, littleSpread: 0, littleIntermediate: 0, littleDistal: 1.1675}
   - id: 35
     class: one_arm
-    family: wrap_centre
+    family: wrap_blue_end
     effectors:
       - effector: left_hand
-        position: [-0.03, -0.05, -0.017]
+        position: [-0.34, -0.11, -0.011703]
         orientation_wxyz: [0, 0, 1, 0]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: 1.309, thumbProximal: 0.5663, thumbDistal: 0.2375, indexProximal: 0.0175, indexSpread: 0, indexIntermediate: 1.7575, indexDistal: 0.115, middleProximal: 0.1175, middleSpread: 0, middleIntermediate: 1.7275, middleDistal: 0.23, ringProximal: 0.0225, ringSpread: 0, ringIntermediate: 1.485, ringDistal: 0.525, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.515, littleDistal: 1.205}
   - id: 36
     class: one_arm
-    family: wrap_centre
+    family: wrap_red_end
     effectors:
-      - effector: left_hand
-        position: [0.03, 0.032, 0.065]
+      - effector: right_hand
+        position: [0.34, 0.0267, -0.095]
         orientation_wxyz: [0.707106781, -0.707106781, 0, 0]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: 1.309, thumbProximal: 0.5663, thumbDistal: 0.2375, indexProximal: 0.0175, indexSpread: 0, indexIntermediate: 1.7575, indexDistal: 0.115, middleProximal: 0.1175, middleSpread: 0, middleIntermediate: 1.7275, middleDistal: 0.23, ringProximal: 0.0225, ringSpread: 0, ringIntermediate: 1.485, ringDistal: 0.525, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.515, littleDistal: 1.205}
   - id: 37
     class: one_arm
-    family: wrap_centre
+    family: wrap_red_end
     effectors:
-      - effector: left_hand
-        position: [0.03, 0.032, -0.035]
+      - effector: right_hand
+        position: [0.34, 0.046967, 0.115]
         orientation_wxyz: [0, 0, 0.707106781, 0.707106781]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0.1175, indexProximal: 0.9088, indexSpread: 0, indexIntermediate: 0.595, indexDistal: 1.3963, middleProximal: 0.8963, middleSpread: 0, middleIntermediate: 0.625, middleDistal: 1.3841, ringProximal: 0.7788, ringSpread: 0, ringIntermediate: 0.455, ringDistal: 1.3963, littleProximal: 0.6288, littleSpread: 0, littleIntermediate: 0, littleDistal: 1.1675}
   - id: 38
     class: one_arm
-    family: wrap_centre
+    family: wrap_red_end
     effectors:
-      - effector: left_hand
-        position: [0.03, -0.012728, 0.072983]
+      - effector: right_hand
+        position: [0.34, 0.096661, -0.043902]
         orientation_wxyz: [0.923879533, -0.382683432, 0, 0]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: 1.309, thumbProximal: 0.5663, thumbDistal: 0.2375, indexProximal: 0.0175, indexSpread: 0, indexIntermediate: 1.7575, indexDistal: 0.115, middleProximal: 0.1175, middleSpread: 0, middleIntermediate: 1.7275, middleDistal: 0.23, ringProximal: 0.0225, ringSpread: 0, ringIntermediate: 1.485, ringDistal: 0.525, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.515, littleDistal: 1.205}
   - id: 39
     class: one_arm
-    family: wrap_centre
+    family: wrap_red_end
     effectors:
-      - effector: left_hand
-        position: [0.03, 0.057983, 0.002272]
+      - effector: right_hand
+        position: [0.34, -0.0375, 0.118921]
         orientation_wxyz: [0, 0, 0.382683432, 0.923879533]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0.1175, indexProximal: 0.9088, indexSpread: 0, indexIntermediate: 0.595, indexDistal: 1.3963, middleProximal: 0.8963, middleSpread: 0, middleIntermediate: 0.625, middleDistal: 1.3841, ringProximal: 0.7788, ringSpread: 0, ringIntermediate: 0.455, ringDistal: 1.3963, littleProximal: 0.6288, littleSpread: 0, littleIntermediate: 0, littleDistal: 1.1675}
   - id: 40
     class: one_arm
-    family: wrap_centre
+    family: wrap_red_end
     effectors:
-      - effector: left_hand
-        position: [0.03, -0.05, 0.047]
+      - effector: right_hand
+        position: [0.34, 0.11, 0.041703]
         orientation_wxyz: [1, 0, 0, 0]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: 1.309, thumbProximal: 0.5663, thumbDistal: 0.2375, indexProximal: 0.0175, indexSpread: 0, indexIntermediate: 1.7575, indexDistal: 0.115, middleProximal: 0.1175, middleSpread: 0, middleIntermediate: 1.7275, middleDistal: 0.23, ringProximal: 0.0225, ringSpread: 0, ringIntermediate: 1.485, ringDistal: 0.525, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.515, littleDistal: 1.205}
   - id: 41
     class: one_arm
-    family: wrap_centre
+    family: wrap_red_end
     effectors:
-      - effector: left_hand
-        position: [0.03, 0.05, 0.047]
+      - effector: right_hand
+        position: [0.34, -0.1, 0.061967]
         orientation_wxyz: [0, 0, 0, 1]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0.1175, indexProximal: 0.9088, indexSpread: 0, indexIntermediate: 0.595, indexDistal: 1.3963, middleProximal: 0.8963, middleSpread: 0, middleIntermediate: 0.625, middleDistal: 1.3841, ringProximal: 0.7788, ringSpread: 0, ringIntermediate: 0.455, ringDistal: 1.3963, littleProximal: 0.6288, littleSpread: 0, littleIntermediate: 0, littleDistal: 1.1675}
   - id: 42
     class: one_arm
-    family: wrap_centre
+    family: wrap_red_end
     effectors:
-      - effector: left_hand
-        position: [0.03, -0.057983, 0.002272]
+      - effector: right_hand
+        position: [0.34, 0.058902, 0.111661]
         orientation_wxyz: [0.923879533, 0.382683432, 0, 0]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: 1.309, thumbProximal: 0.5663, thumbDistal: 0.2375, indexProximal: 0.0175, indexSpread: 0, indexIntermediate: 1.7575, indexDistal: 0.115, middleProximal: 0.1175, middleSpread: 0, middleIntermediate: 1.7275, middleDistal: 0.23, ringProximal: 0.0225, ringSpread: 0, ringIntermediate: 1.485, ringDistal: 0.525, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.515, littleDistal: 1.205}
   - id: 43
     class: one_arm
-    family: wrap_centre
+    family: wrap_red_end
     effectors:
-      - effector: left_hand
-        position: [0.03, 0.012728, 0.072983]
+      - effector: right_hand
+        position: [0.34, -0.103921, -0.0225]
         orientation_wxyz: [0, 0, -0.382683432, 0.923879533]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0.1175, indexProximal: 0.9088, indexSpread: 0, indexIntermediate: 0.595, indexDistal: 1.3963, middleProximal: 0.8963, middleSpread: 0, middleIntermediate: 0.625, middleDistal: 1.3841, ringProximal: 0.7788, ringSpread: 0, ringIntermediate: 0.455, ringDistal: 1.3963, littleProximal: 0.6288, littleSpread: 0, littleIntermediate: 0, littleDistal: 1.1675}
   - id: 44
     class: one_arm
-    family: wrap_centre
+    family: wrap_red_end
     effectors:
-      - effector: left_hand
-        position: [0.03, -0.032, -0.035]
+      - effector: right_hand
+        position: [0.34, -0.0267, 0.125]
         orientation_wxyz: [0.707106781, 0.707106781, 0, 0]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: 1.309, thumbProximal: 0.5663, thumbDistal: 0.2375, indexProximal: 0.0175, indexSpread: 0, indexIntermediate: 1.7575, indexDistal: 0.115, middleProximal: 0.1175, middleSpread: 0, middleIntermediate: 1.7275, middleDistal: 0.23, ringProximal: 0.0225, ringSpread: 0, ringIntermediate: 1.485, ringDistal: 0.525, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.515, littleDistal: 1.205}
   - id: 45
     class: one_arm
-    family: wrap_centre
+    family: wrap_red_end
     effectors:
-      - effector: left_hand
-        position: [0.03, -0.032, 0.065]
+      - effector: right_hand
+        position: [0.34, -0.046967, -0.085]
         orientation_wxyz: [0, 0, -0.707106781, 0.707106781]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0.1175, indexProximal: 0.9088, indexSpread: 0, indexIntermediate: 0.595, indexDistal: 1.3963, middleProximal: 0.8963, middleSpread: 0, middleIntermediate: 0.625, middleDistal: 1.3841, ringProximal: 0.7788, ringSpread: 0, ringIntermediate: 0.455, ringDistal: 1.3963, littleProximal: 0.6288, littleSpread: 0, littleIntermediate: 0, littleDistal: 1.1675}
   - id: 46
     class: one_arm
-    family: wrap_centre
+    family: wrap_red_end
     effectors:
-      - effector: left_hand
-        position: [0.03, 0.05, -0.017]
+      - effector: right_hand
+        position: [0.34, -0.11, -0.011703]
         orientation_wxyz: [0, 1, 0, 0]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: 1.309, thumbProximal: 0.5663, thumbDistal: 0.2375, indexProximal: 0.0175, indexSpread: 0, indexIntermediate: 1.7575, indexDistal: 0.115, middleProximal: 0.1175, middleSpread: 0, middleIntermediate: 1.7275, middleDistal: 0.23, ringProximal: 0.0225, ringSpread: 0, ringIntermediate: 1.485, ringDistal: 0.525, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.515, littleDistal: 1.205}
   - id: 47
     class: one_arm
-    family: wrap_centre
+    family: wrap_red_end
     effectors:
-      - effector: left_hand
-        position: [0.03, -0.05, -0.017]
+      - effector: right_hand
+        position: [0.34, 0.1, -0.031967]
         orientation_wxyz: [0, 0, 1, 0]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0.1175, indexProximal: 0.9088, indexSpread: 0, indexIntermediate: 0.595, indexDistal: 1.3963, middleProximal: 0.8963, middleSpread: 0, middleIntermediate: 0.625, middleDistal: 1.3841, ringProximal: 0.7788, ringSpread: 0, ringIntermediate: 0.455, ringDistal: 1.3963, littleProximal: 0.6288, littleSpread: 0, littleIntermediate: 0, littleDistal: 1.1675}
   - id: 48
     class: one_arm
-    family: wrap_blue_end
+    family: wrap_red_end
     effectors:
-      - effector: left_hand
-        position: [-0.38, 0.032, 0.065]
+      - effector: right_hand
+        position: [0.38, 0.0282, -0.095]
         orientation_wxyz: [0.707106781, -0.707106781, 0, 0]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: 1.309, thumbProximal: 0.5225, thumbDistal: 0.275, indexProximal: 0.43, indexSpread: 0, indexIntermediate: 1.9199, indexDistal: 0.635, middleProximal: 0.19, middleSpread: 0, middleIntermediate: 1.6538, middleDistal: 0.3197, ringProximal: 0.0925, ringSpread: 0, ringIntermediate: 1.4025, ringDistal: 0.645, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.49, littleDistal: 1.1225}
   - id: 49
     class: one_arm
-    family: wrap_blue_end
+    family: wrap_red_end
     effectors:
-      - effector: left_hand
-        position: [-0.38, 0.032, -0.035]
-        orientation_wxyz: [0, 0, 0.707106781, 0.707106781]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
-  - id: 50
-    class: one_arm
-    family: wrap_blue_end
-    effectors:
-      - effector: left_hand
-        position: [-0.38, -0.012728, 0.072983]
+      - effector: right_hand
+        position: [0.38, 0.097722, -0.042841]
         orientation_wxyz: [0.923879533, -0.382683432, 0, 0]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
-  - id: 51
+        fingers: {thumbMetacarpal: 1.309, thumbProximal: 0.5225, thumbDistal: 0.275, indexProximal: 0.43, indexSpread: 0, indexIntermediate: 1.9199, indexDistal: 0.635, middleProximal: 0.19, middleSpread: 0, middleIntermediate: 1.6538, middleDistal: 0.3197, ringProximal: 0.0925, ringSpread: 0, ringIntermediate: 1.4025, ringDistal: 0.645, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.49, littleDistal: 1.1225}
+  - id: 50
     class: one_arm
-    family: wrap_blue_end
+    family: wrap_red_end
     effectors:
-      - effector: left_hand
-        position: [-0.38, 0.057983, 0.002272]
-        orientation_wxyz: [0, 0, 0.382683432, 0.923879533]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
-  - id: 52
-    class: one_arm
-    family: wrap_blue_end
-    effectors:
-      - effector: left_hand
-        position: [-0.38, -0.05, 0.047]
+      - effector: right_hand
+        position: [0.38, 0.11, 0.043203]
         orientation_wxyz: [1, 0, 0, 0]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: 1.309, thumbProximal: 0.5225, thumbDistal: 0.275, indexProximal: 0.43, indexSpread: 0, indexIntermediate: 1.9199, indexDistal: 0.635, middleProximal: 0.19, middleSpread: 0, middleIntermediate: 1.6538, middleDistal: 0.3194, ringProximal: 0.0925, ringSpread: 0, ringIntermediate: 1.4025, ringDistal: 0.645, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.49, littleDistal: 1.1225}
+  - id: 51
+    class: one_arm
+    family: wrap_red_end
+    effectors:
+      - effector: right_hand
+        position: [0.38, 0.057841, 0.112722]
+        orientation_wxyz: [0.923879533, 0.382683432, 0, 0]
+        posture: wrap_30mm
+        fingers: {thumbMetacarpal: 1.309, thumbProximal: 0.5225, thumbDistal: 0.275, indexProximal: 0.43, indexSpread: 0, indexIntermediate: 1.9199, indexDistal: 0.635, middleProximal: 0.19, middleSpread: 0, middleIntermediate: 1.6538, middleDistal: 0.3197, ringProximal: 0.0925, ringSpread: 0, ringIntermediate: 1.4025, ringDistal: 0.645, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.49, littleDistal: 1.1225}
+  - id: 52
+    class: one_arm
+    family: wrap_red_end
+    effectors:
+      - effector: right_hand
+        position: [0.38, -0.0282, 0.125]
+        orientation_wxyz: [0.707106781, 0.707106781, 0, 0]
+        posture: wrap_30mm
+        fingers: {thumbMetacarpal: 1.309, thumbProximal: 0.5225, thumbDistal: 0.275, indexProximal: 0.43, indexSpread: 0, indexIntermediate: 1.9199, indexDistal: 0.635, middleProximal: 0.19, middleSpread: 0, middleIntermediate: 1.6538, middleDistal: 0.3197, ringProximal: 0.0925, ringSpread: 0, ringIntermediate: 1.4025, ringDistal: 0.645, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.49, littleDistal: 1.1225}
   - id: 53
     class: one_arm
-    family: wrap_blue_end
+    family: wrap_red_end
     effectors:
-      - effector: left_hand
-        position: [-0.38, 0.05, 0.047]
-        orientation_wxyz: [0, 0, 0, 1]
+      - effector: right_hand
+        position: [0.38, -0.11, -0.0132]
+        orientation_wxyz: [0, 1, 0, 0]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: 1.309, thumbProximal: 0.5225, thumbDistal: 0.275, indexProximal: 0.43, indexSpread: 0, indexIntermediate: 1.9199, indexDistal: 0.635, middleProximal: 0.19, middleSpread: 0, middleIntermediate: 1.6538, middleDistal: 0.3197, ringProximal: 0.0925, ringSpread: 0, ringIntermediate: 1.4025, ringDistal: 0.645, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.49, littleDistal: 1.1225}
   - id: 54
     class: one_arm
     family: wrap_blue_end
     effectors:
-      - effector: left_hand
-        position: [-0.38, -0.057983, 0.002272]
-        orientation_wxyz: [0.923879533, 0.382683432, 0, 0]
+      - effector: right_hand
+        position: [-0.38, 0.0282, 0.125]
+        orientation_wxyz: [0, 0, 0.707106781, 0.707106781]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: 1.309, thumbProximal: 0.5225, thumbDistal: 0.275, indexProximal: 0.43, indexSpread: 0, indexIntermediate: 1.9199, indexDistal: 0.635, middleProximal: 0.19, middleSpread: 0, middleIntermediate: 1.6538, middleDistal: 0.3197, ringProximal: 0.0925, ringSpread: 0, ringIntermediate: 1.4025, ringDistal: 0.645, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.49, littleDistal: 1.1225}
   - id: 55
     class: one_arm
     family: wrap_blue_end
     effectors:
-      - effector: left_hand
-        position: [-0.38, 0.012728, 0.072983]
-        orientation_wxyz: [0, 0, -0.382683432, 0.923879533]
+      - effector: right_hand
+        position: [-0.38, -0.057841, 0.112722]
+        orientation_wxyz: [0, 0, 0.382683432, 0.923879533]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: 1.309, thumbProximal: 0.5225, thumbDistal: 0.275, indexProximal: 0.43, indexSpread: 0, indexIntermediate: 1.9199, indexDistal: 0.635, middleProximal: 0.19, middleSpread: 0, middleIntermediate: 1.6538, middleDistal: 0.3197, ringProximal: 0.0925, ringSpread: 0, ringIntermediate: 1.4025, ringDistal: 0.645, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.49, littleDistal: 1.1225}
   - id: 56
     class: one_arm
     family: wrap_blue_end
     effectors:
-      - effector: left_hand
-        position: [-0.38, -0.032, -0.035]
-        orientation_wxyz: [0.707106781, 0.707106781, 0, 0]
+      - effector: right_hand
+        position: [-0.38, -0.11, 0.043203]
+        orientation_wxyz: [0, 0, 0, 1]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: 1.309, thumbProximal: 0.5225, thumbDistal: 0.275, indexProximal: 0.43, indexSpread: 0, indexIntermediate: 1.9199, indexDistal: 0.635, middleProximal: 0.19, middleSpread: 0, middleIntermediate: 1.6538, middleDistal: 0.3194, ringProximal: 0.0925, ringSpread: 0, ringIntermediate: 1.4025, ringDistal: 0.645, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.49, littleDistal: 1.1225}
   - id: 57
     class: one_arm
     family: wrap_blue_end
     effectors:
-      - effector: left_hand
-        position: [-0.38, -0.032, 0.065]
-        orientation_wxyz: [0, 0, -0.707106781, 0.707106781]
+      - effector: right_hand
+        position: [-0.38, -0.097722, -0.042841]
+        orientation_wxyz: [0, 0, -0.382683432, 0.923879533]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: 1.309, thumbProximal: 0.5225, thumbDistal: 0.275, indexProximal: 0.43, indexSpread: 0, indexIntermediate: 1.9199, indexDistal: 0.635, middleProximal: 0.19, middleSpread: 0, middleIntermediate: 1.6538, middleDistal: 0.3197, ringProximal: 0.0925, ringSpread: 0, ringIntermediate: 1.4025, ringDistal: 0.645, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.49, littleDistal: 1.1225}
   - id: 58
     class: one_arm
     family: wrap_blue_end
     effectors:
-      - effector: left_hand
-        position: [-0.38, 0.05, -0.017]
-        orientation_wxyz: [0, 1, 0, 0]
+      - effector: right_hand
+        position: [-0.38, -0.0282, -0.095]
+        orientation_wxyz: [0, 0, -0.707106781, 0.707106781]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: 1.309, thumbProximal: 0.5225, thumbDistal: 0.275, indexProximal: 0.43, indexSpread: 0, indexIntermediate: 1.9199, indexDistal: 0.635, middleProximal: 0.19, middleSpread: 0, middleIntermediate: 1.6538, middleDistal: 0.3197, ringProximal: 0.0925, ringSpread: 0, ringIntermediate: 1.4025, ringDistal: 0.645, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.49, littleDistal: 1.1225}
   - id: 59
     class: one_arm
     family: wrap_blue_end
     effectors:
-      - effector: left_hand
-        position: [-0.38, -0.05, -0.017]
+      - effector: right_hand
+        position: [-0.38, 0.11, -0.0132]
         orientation_wxyz: [0, 0, 1, 0]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: 1.309, thumbProximal: 0.5225, thumbDistal: 0.275, indexProximal: 0.43, indexSpread: 0, indexIntermediate: 1.9199, indexDistal: 0.635, middleProximal: 0.19, middleSpread: 0, middleIntermediate: 1.6538, middleDistal: 0.3197, ringProximal: 0.0925, ringSpread: 0, ringIntermediate: 1.4025, ringDistal: 0.645, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.49, littleDistal: 1.1225}
   - id: 60
     class: one_arm
     family: wrap_blue_end
     effectors:
-      - effector: left_hand
-        position: [-0.34, 0.032, 0.065]
+      - effector: right_hand
+        position: [-0.34, 0.046967, -0.085]
         orientation_wxyz: [0.707106781, -0.707106781, 0, 0]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0.1175, indexProximal: 0.9088, indexSpread: 0, indexIntermediate: 0.595, indexDistal: 1.3963, middleProximal: 0.8963, middleSpread: 0, middleIntermediate: 0.625, middleDistal: 1.3841, ringProximal: 0.7788, ringSpread: 0, ringIntermediate: 0.455, ringDistal: 1.3963, littleProximal: 0.6288, littleSpread: 0, littleIntermediate: 0, littleDistal: 1.1675}
   - id: 61
     class: one_arm
     family: wrap_blue_end
     effectors:
-      - effector: left_hand
-        position: [-0.34, 0.032, -0.035]
+      - effector: right_hand
+        position: [-0.34, 0.0267, 0.125]
         orientation_wxyz: [0, 0, 0.707106781, 0.707106781]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: 1.309, thumbProximal: 0.5663, thumbDistal: 0.2375, indexProximal: 0.0175, indexSpread: 0, indexIntermediate: 1.7575, indexDistal: 0.115, middleProximal: 0.1175, middleSpread: 0, middleIntermediate: 1.7275, middleDistal: 0.23, ringProximal: 0.0225, ringSpread: 0, ringIntermediate: 1.485, ringDistal: 0.525, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.515, littleDistal: 1.205}
   - id: 62
     class: one_arm
     family: wrap_blue_end
     effectors:
-      - effector: left_hand
-        position: [-0.34, -0.012728, 0.072983]
+      - effector: right_hand
+        position: [-0.34, 0.103921, -0.0225]
         orientation_wxyz: [0.923879533, -0.382683432, 0, 0]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0.1175, indexProximal: 0.9088, indexSpread: 0, indexIntermediate: 0.595, indexDistal: 1.3963, middleProximal: 0.8963, middleSpread: 0, middleIntermediate: 0.625, middleDistal: 1.3841, ringProximal: 0.7788, ringSpread: 0, ringIntermediate: 0.455, ringDistal: 1.3963, littleProximal: 0.6288, littleSpread: 0, littleIntermediate: 0, littleDistal: 1.1675}
   - id: 63
     class: one_arm
     family: wrap_blue_end
     effectors:
-      - effector: left_hand
-        position: [-0.34, 0.057983, 0.002272]
+      - effector: right_hand
+        position: [-0.34, -0.058902, 0.111661]
         orientation_wxyz: [0, 0, 0.382683432, 0.923879533]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: 1.309, thumbProximal: 0.5663, thumbDistal: 0.2375, indexProximal: 0.0175, indexSpread: 0, indexIntermediate: 1.7575, indexDistal: 0.115, middleProximal: 0.1175, middleSpread: 0, middleIntermediate: 1.7275, middleDistal: 0.23, ringProximal: 0.0225, ringSpread: 0, ringIntermediate: 1.485, ringDistal: 0.525, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.515, littleDistal: 1.205}
   - id: 64
     class: one_arm
     family: wrap_blue_end
     effectors:
-      - effector: left_hand
-        position: [-0.34, -0.05, 0.047]
+      - effector: right_hand
+        position: [-0.34, 0.1, 0.061967]
         orientation_wxyz: [1, 0, 0, 0]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0.1175, indexProximal: 0.9088, indexSpread: 0, indexIntermediate: 0.595, indexDistal: 1.3963, middleProximal: 0.8963, middleSpread: 0, middleIntermediate: 0.625, middleDistal: 1.3841, ringProximal: 0.7788, ringSpread: 0, ringIntermediate: 0.455, ringDistal: 1.3963, littleProximal: 0.6288, littleSpread: 0, littleIntermediate: 0, littleDistal: 1.1675}
   - id: 65
     class: one_arm
     family: wrap_blue_end
     effectors:
-      - effector: left_hand
-        position: [-0.34, 0.05, 0.047]
+      - effector: right_hand
+        position: [-0.34, -0.11, 0.041703]
         orientation_wxyz: [0, 0, 0, 1]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: 1.309, thumbProximal: 0.5663, thumbDistal: 0.2375, indexProximal: 0.0175, indexSpread: 0, indexIntermediate: 1.7575, indexDistal: 0.115, middleProximal: 0.1175, middleSpread: 0, middleIntermediate: 1.7275, middleDistal: 0.23, ringProximal: 0.0225, ringSpread: 0, ringIntermediate: 1.485, ringDistal: 0.525, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.515, littleDistal: 1.205}
   - id: 66
     class: one_arm
     family: wrap_blue_end
     effectors:
-      - effector: left_hand
-        position: [-0.34, -0.057983, 0.002272]
+      - effector: right_hand
+        position: [-0.34, 0.0375, 0.118921]
         orientation_wxyz: [0.923879533, 0.382683432, 0, 0]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0.1175, indexProximal: 0.9088, indexSpread: 0, indexIntermediate: 0.595, indexDistal: 1.3963, middleProximal: 0.8963, middleSpread: 0, middleIntermediate: 0.625, middleDistal: 1.3841, ringProximal: 0.7788, ringSpread: 0, ringIntermediate: 0.455, ringDistal: 1.3963, littleProximal: 0.6288, littleSpread: 0, littleIntermediate: 0, littleDistal: 1.1675}
   - id: 67
     class: one_arm
     family: wrap_blue_end
     effectors:
-      - effector: left_hand
-        position: [-0.34, 0.012728, 0.072983]
+      - effector: right_hand
+        position: [-0.34, -0.096661, -0.043902]
         orientation_wxyz: [0, 0, -0.382683432, 0.923879533]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: 1.309, thumbProximal: 0.5663, thumbDistal: 0.2375, indexProximal: 0.0175, indexSpread: 0, indexIntermediate: 1.7575, indexDistal: 0.115, middleProximal: 0.1175, middleSpread: 0, middleIntermediate: 1.7275, middleDistal: 0.23, ringProximal: 0.0225, ringSpread: 0, ringIntermediate: 1.485, ringDistal: 0.525, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.515, littleDistal: 1.205}
   - id: 68
     class: one_arm
     family: wrap_blue_end
     effectors:
-      - effector: left_hand
-        position: [-0.34, -0.032, -0.035]
+      - effector: right_hand
+        position: [-0.34, -0.046967, 0.115]
         orientation_wxyz: [0.707106781, 0.707106781, 0, 0]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0.1175, indexProximal: 0.9088, indexSpread: 0, indexIntermediate: 0.595, indexDistal: 1.3963, middleProximal: 0.8963, middleSpread: 0, middleIntermediate: 0.625, middleDistal: 1.3841, ringProximal: 0.7788, ringSpread: 0, ringIntermediate: 0.455, ringDistal: 1.3963, littleProximal: 0.6288, littleSpread: 0, littleIntermediate: 0, littleDistal: 1.1675}
   - id: 69
     class: one_arm
     family: wrap_blue_end
     effectors:
-      - effector: left_hand
-        position: [-0.34, -0.032, 0.065]
+      - effector: right_hand
+        position: [-0.34, -0.0267, -0.095]
         orientation_wxyz: [0, 0, -0.707106781, 0.707106781]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: 1.309, thumbProximal: 0.5663, thumbDistal: 0.2375, indexProximal: 0.0175, indexSpread: 0, indexIntermediate: 1.7575, indexDistal: 0.115, middleProximal: 0.1175, middleSpread: 0, middleIntermediate: 1.7275, middleDistal: 0.23, ringProximal: 0.0225, ringSpread: 0, ringIntermediate: 1.485, ringDistal: 0.525, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.515, littleDistal: 1.205}
   - id: 70
     class: one_arm
     family: wrap_blue_end
     effectors:
-      - effector: left_hand
-        position: [-0.34, 0.05, -0.017]
+      - effector: right_hand
+        position: [-0.34, -0.1, -0.031967]
         orientation_wxyz: [0, 1, 0, 0]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0.1175, indexProximal: 0.9088, indexSpread: 0, indexIntermediate: 0.595, indexDistal: 1.3963, middleProximal: 0.8963, middleSpread: 0, middleIntermediate: 0.625, middleDistal: 1.3841, ringProximal: 0.7788, ringSpread: 0, ringIntermediate: 0.455, ringDistal: 1.3963, littleProximal: 0.6288, littleSpread: 0, littleIntermediate: 0, littleDistal: 1.1675}
   - id: 71
     class: one_arm
     family: wrap_blue_end
     effectors:
-      - effector: left_hand
-        position: [-0.34, -0.05, -0.017]
+      - effector: right_hand
+        position: [-0.34, 0.11, -0.011703]
         orientation_wxyz: [0, 0, 1, 0]
         posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+        fingers: {thumbMetacarpal: 1.309, thumbProximal: 0.5663, thumbDistal: 0.2375, indexProximal: 0.0175, indexSpread: 0, indexIntermediate: 1.7575, indexDistal: 0.115, middleProximal: 0.1175, middleSpread: 0, middleIntermediate: 1.7275, middleDistal: 0.23, ringProximal: 0.0225, ringSpread: 0, ringIntermediate: 1.485, ringDistal: 0.525, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.515, littleDistal: 1.205}
   - id: 72
     class: one_arm
-    family: wrap_red_end
+    family: gripper_red_end
     effectors:
-      - effector: right_hand
-        position: [0.34, 0.032, -0.035]
-        orientation_wxyz: [0.707106781, -0.707106781, 0, 0]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+      - effector: gripper
+        position: [0.34, 0, 0.015]
+        orientation_wxyz: [0.5, 0.5, 0.5, -0.5]
+        posture: closed_0.01rad
+        fingers: {finger1_joint: 0.31, finger2_joint: -0.1603, finger3_joint: -0.1137}
   - id: 73
     class: one_arm
-    family: wrap_red_end
+    family: gripper_red_end
     effectors:
-      - effector: right_hand
-        position: [0.34, 0.032, 0.065]
-        orientation_wxyz: [0, 0, 0.707106781, 0.707106781]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+      - effector: gripper
+        position: [0.34, 0, 0.015]
+        orientation_wxyz: [0.27059805, 0.653281482, 0.653281482, -0.27059805]
+        posture: closed_0.01rad
+        fingers: {finger1_joint: 0.31, finger2_joint: -0.1603, finger3_joint: -0.1137}
   - id: 74
     class: one_arm
-    family: wrap_red_end
+    family: gripper_red_end
     effectors:
-      - effector: right_hand
-        position: [0.34, 0.057983, 0.002272]
-        orientation_wxyz: [0.923879533, -0.382683432, 0, 0]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+      - effector: gripper
+        position: [0.34, 0, 0.015]
+        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
+        posture: closed_0.01rad
+        fingers: {finger1_joint: 0.31, finger2_joint: -0.1603, finger3_joint: -0.1137}
   - id: 75
     class: one_arm
-    family: wrap_red_end
+    family: gripper_red_end
     effectors:
-      - effector: right_hand
-        position: [0.34, -0.012728, 0.072983]
-        orientation_wxyz: [0, 0, 0.382683432, 0.923879533]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+      - effector: gripper
+        position: [0.34, 0, 0.015]
+        orientation_wxyz: [0.27059805, -0.653281482, -0.653281482, -0.27059805]
+        posture: closed_0.01rad
+        fingers: {finger1_joint: 0.31, finger2_joint: -0.1603, finger3_joint: -0.1137}
   - id: 76
     class: one_arm
-    family: wrap_red_end
+    family: gripper_red_end
     effectors:
-      - effector: right_hand
-        position: [0.34, 0.05, 0.047]
-        orientation_wxyz: [1, 0, 0, 0]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+      - effector: gripper
+        position: [0.34, 0, 0.015]
+        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        posture: closed_0.01rad
+        fingers: {finger1_joint: 0.31, finger2_joint: -0.1603, finger3_joint: -0.1137}
   - id: 77
     class: one_arm
-    family: wrap_red_end
+    family: gripper_red_end
     effectors:
-      - effector: right_hand
-        position: [0.34, -0.05, 0.047]
-        orientation_wxyz: [0, 0, 0, 1]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+      - effector: gripper
+        position: [0.34, 0, 0.015]
+        orientation_wxyz: [0.707106781, 0, 0, -0.707106781]
+        posture: closed_0.01rad
+        fingers: {finger1_joint: 0.31, finger2_joint: -0.1603, finger3_joint: -0.1137}
   - id: 78
     class: one_arm
-    family: wrap_red_end
+    family: gripper_red_end
     effectors:
-      - effector: right_hand
-        position: [0.34, 0.012728, 0.072983]
-        orientation_wxyz: [0.923879533, 0.382683432, 0, 0]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+      - effector: gripper
+        position: [0.38, 0, 0.015]
+        orientation_wxyz: [0.5, 0.5, 0.5, -0.5]
+        posture: closed_0.11rad
+        fingers: {finger1_joint: 0.31, finger2_joint: 0.1763, finger3_joint: -0.1603}
   - id: 79
     class: one_arm
-    family: wrap_red_end
+    family: gripper_red_end
     effectors:
-      - effector: right_hand
-        position: [0.34, -0.057983, 0.002272]
-        orientation_wxyz: [0, 0, -0.382683432, 0.923879533]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+      - effector: gripper
+        position: [0.38, 0, 0.015]
+        orientation_wxyz: [0.27059805, 0.653281482, 0.653281482, -0.27059805]
+        posture: closed_0.11rad
+        fingers: {finger1_joint: 0.31, finger2_joint: 0.1763, finger3_joint: -0.1603}
   - id: 80
     class: one_arm
-    family: wrap_red_end
+    family: gripper_red_end
     effectors:
-      - effector: right_hand
-        position: [0.34, -0.032, 0.065]
-        orientation_wxyz: [0.707106781, 0.707106781, 0, 0]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+      - effector: gripper
+        position: [0.38, 0, 0.015]
+        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
+        posture: closed_0.11rad
+        fingers: {finger1_joint: 0.31, finger2_joint: 0.1763, finger3_joint: -0.1603}
   - id: 81
     class: one_arm
-    family: wrap_red_end
+    family: gripper_red_end
     effectors:
-      - effector: right_hand
-        position: [0.34, -0.032, -0.035]
-        orientation_wxyz: [0, 0, -0.707106781, 0.707106781]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+      - effector: gripper
+        position: [0.38, 0, 0.015]
+        orientation_wxyz: [0.27059805, -0.653281482, -0.653281482, -0.27059805]
+        posture: closed_0.11rad
+        fingers: {finger1_joint: 0.31, finger2_joint: 0.1763, finger3_joint: -0.1603}
   - id: 82
     class: one_arm
-    family: wrap_red_end
+    family: gripper_red_end
     effectors:
-      - effector: right_hand
-        position: [0.34, -0.05, -0.017]
-        orientation_wxyz: [0, 1, 0, 0]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+      - effector: gripper
+        position: [0.38, 0, 0.015]
+        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        posture: closed_0.11rad
+        fingers: {finger1_joint: 0.31, finger2_joint: 0.1763, finger3_joint: -0.1603}
   - id: 83
     class: one_arm
-    family: wrap_red_end
+    family: gripper_red_end
     effectors:
-      - effector: right_hand
-        position: [0.34, 0.05, -0.017]
-        orientation_wxyz: [0, 0, 1, 0]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+      - effector: gripper
+        position: [0.38, 0, 0.015]
+        orientation_wxyz: [0.707106781, 0, 0, -0.707106781]
+        posture: closed_0.11rad
+        fingers: {finger1_joint: 0.31, finger2_joint: 0.1763, finger3_joint: -0.1603}
   - id: 84
     class: one_arm
-    family: wrap_red_end
+    family: gripper_centre
     effectors:
-      - effector: right_hand
-        position: [0.38, 0.032, -0.035]
-        orientation_wxyz: [0.707106781, -0.707106781, 0, 0]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+      - effector: gripper
+        position: [-0.03, 0, 0.015]
+        orientation_wxyz: [0.5, 0.5, 0.5, -0.5]
+        posture: closed_0.03rad
+        fingers: {finger1_joint: 0.3306, finger2_joint: -0.1137, finger3_joint: -0.1137}
   - id: 85
     class: one_arm
-    family: wrap_red_end
+    family: gripper_centre
     effectors:
-      - effector: right_hand
-        position: [0.38, 0.032, 0.065]
-        orientation_wxyz: [0, 0, 0.707106781, 0.707106781]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+      - effector: gripper
+        position: [-0.03, 0, 0.015]
+        orientation_wxyz: [0.27059805, 0.653281482, 0.653281482, -0.27059805]
+        posture: closed_0.03rad
+        fingers: {finger1_joint: 0.3306, finger2_joint: -0.1137, finger3_joint: -0.1137}
   - id: 86
     class: one_arm
-    family: wrap_red_end
+    family: gripper_centre
     effectors:
-      - effector: right_hand
-        position: [0.38, 0.057983, 0.002272]
-        orientation_wxyz: [0.923879533, -0.382683432, 0, 0]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+      - effector: gripper
+        position: [-0.03, 0, 0.015]
+        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
+        posture: closed_0.03rad
+        fingers: {finger1_joint: 0.3306, finger2_joint: -0.1137, finger3_joint: -0.1137}
   - id: 87
     class: one_arm
-    family: wrap_red_end
+    family: gripper_centre
     effectors:
-      - effector: right_hand
-        position: [0.38, -0.012728, 0.072983]
-        orientation_wxyz: [0, 0, 0.382683432, 0.923879533]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+      - effector: gripper
+        position: [-0.03, 0, 0.015]
+        orientation_wxyz: [0.27059805, -0.653281482, -0.653281482, -0.27059805]
+        posture: closed_0.03rad
+        fingers: {finger1_joint: 0.3306, finger2_joint: -0.1137, finger3_joint: -0.1137}
   - id: 88
     class: one_arm
-    family: wrap_red_end
+    family: gripper_centre
     effectors:
-      - effector: right_hand
-        position: [0.38, 0.05, 0.047]
-        orientation_wxyz: [1, 0, 0, 0]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+      - effector: gripper
+        position: [-0.03, 0, 0.015]
+        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        posture: closed_0.03rad
+        fingers: {finger1_joint: 0.3306, finger2_joint: -0.1137, finger3_joint: -0.1137}
   - id: 89
     class: one_arm
-    family: wrap_red_end
+    family: gripper_centre
     effectors:
-      - effector: right_hand
-        position: [0.38, -0.05, 0.047]
-        orientation_wxyz: [0, 0, 0, 1]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+      - effector: gripper
+        position: [-0.03, 0, 0.015]
+        orientation_wxyz: [0.707106781, 0, 0, -0.707106781]
+        posture: closed_0.03rad
+        fingers: {finger1_joint: 0.3306, finger2_joint: -0.1137, finger3_joint: -0.1137}
   - id: 90
     class: one_arm
-    family: wrap_red_end
+    family: gripper_centre
     effectors:
-      - effector: right_hand
-        position: [0.38, 0.012728, 0.072983]
-        orientation_wxyz: [0.923879533, 0.382683432, 0, 0]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+      - effector: gripper
+        position: [0.03, 0, 0.015]
+        orientation_wxyz: [0.5, 0.5, 0.5, -0.5]
+        posture: closed_0.03rad
+        fingers: {finger1_joint: 0.3306, finger2_joint: -0.1137, finger3_joint: -0.1137}
   - id: 91
     class: one_arm
-    family: wrap_red_end
+    family: gripper_centre
     effectors:
-      - effector: right_hand
-        position: [0.38, -0.057983, 0.002272]
-        orientation_wxyz: [0, 0, -0.382683432, 0.923879533]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+      - effector: gripper
+        position: [0.03, 0, 0.015]
+        orientation_wxyz: [0.27059805, 0.653281482, 0.653281482, -0.27059805]
+        posture: closed_0.03rad
+        fingers: {finger1_joint: 0.3306, finger2_joint: -0.1137, finger3_joint: -0.1137}
   - id: 92
     class: one_arm
-    family: wrap_red_end
+    family: gripper_centre
     effectors:
-      - effector: right_hand
-        position: [0.38, -0.032, 0.065]
-        orientation_wxyz: [0.707106781, 0.707106781, 0, 0]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+      - effector: gripper
+        position: [0.03, 0, 0.015]
+        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
+        posture: closed_0.03rad
+        fingers: {finger1_joint: 0.3306, finger2_joint: -0.1137, finger3_joint: -0.1137}
   - id: 93
     class: one_arm
-    family: wrap_red_end
+    family: gripper_centre
     effectors:
-      - effector: right_hand
-        position: [0.38, -0.032, -0.035]
-        orientation_wxyz: [0, 0, -0.707106781, 0.707106781]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+      - effector: gripper
+        position: [0.03, 0, 0.015]
+        orientation_wxyz: [0.27059805, -0.653281482, -0.653281482, -0.27059805]
+        posture: closed_0.03rad
+        fingers: {finger1_joint: 0.3306, finger2_joint: -0.1137, finger3_joint: -0.1137}
   - id: 94
     class: one_arm
-    family: wrap_red_end
+    family: gripper_centre
     effectors:
-      - effector: right_hand
-        position: [0.38, -0.05, -0.017]
-        orientation_wxyz: [0, 1, 0, 0]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+      - effector: gripper
+        position: [0.03, 0, 0.015]
+        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        posture: closed_0.03rad
+        fingers: {finger1_joint: 0.3306, finger2_joint: -0.1137, finger3_joint: -0.1137}
   - id: 95
     class: one_arm
-    family: wrap_red_end
+    family: gripper_centre
     effectors:
-      - effector: right_hand
-        position: [0.38, 0.05, -0.017]
-        orientation_wxyz: [0, 0, 1, 0]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+      - effector: gripper
+        position: [0.03, 0, 0.015]
+        orientation_wxyz: [0.707106781, 0, 0, -0.707106781]
+        posture: closed_0.03rad
+        fingers: {finger1_joint: 0.3306, finger2_joint: -0.1137, finger3_joint: -0.1137}
   - id: 96
     class: one_arm
-    family: wrap_centre
+    family: gripper_blue_end
     effectors:
-      - effector: right_hand
-        position: [-0.03, 0.032, -0.035]
-        orientation_wxyz: [0.707106781, -0.707106781, 0, 0]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+      - effector: gripper
+        position: [-0.38, 0, 0.015]
+        orientation_wxyz: [0.5, 0.5, 0.5, -0.5]
+        posture: closed_0.11rad
+        fingers: {finger1_joint: 0.31, finger2_joint: -0.1603, finger3_joint: 0.1763}
   - id: 97
     class: one_arm
-    family: wrap_centre
+    family: gripper_blue_end
     effectors:
-      - effector: right_hand
-        position: [-0.03, 0.032, 0.065]
-        orientation_wxyz: [0, 0, 0.707106781, 0.707106781]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+      - effector: gripper
+        position: [-0.38, 0, 0.015]
+        orientation_wxyz: [0.27059805, 0.653281482, 0.653281482, -0.27059805]
+        posture: closed_0.11rad
+        fingers: {finger1_joint: 0.31, finger2_joint: -0.1603, finger3_joint: 0.1763}
   - id: 98
     class: one_arm
-    family: wrap_centre
+    family: gripper_blue_end
     effectors:
-      - effector: right_hand
-        position: [-0.03, 0.057983, 0.002272]
-        orientation_wxyz: [0.923879533, -0.382683432, 0, 0]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+      - effector: gripper
+        position: [-0.38, 0, 0.015]
+        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
+        posture: closed_0.11rad
+        fingers: {finger1_joint: 0.31, finger2_joint: -0.1603, finger3_joint: 0.1763}
   - id: 99
     class: one_arm
-    family: wrap_centre
+    family: gripper_blue_end
     effectors:
-      - effector: right_hand
-        position: [-0.03, -0.012728, 0.072983]
-        orientation_wxyz: [0, 0, 0.382683432, 0.923879533]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+      - effector: gripper
+        position: [-0.38, 0, 0.015]
+        orientation_wxyz: [0.27059805, -0.653281482, -0.653281482, -0.27059805]
+        posture: closed_0.11rad
+        fingers: {finger1_joint: 0.31, finger2_joint: -0.1603, finger3_joint: 0.1763}
   - id: 100
     class: one_arm
-    family: wrap_centre
+    family: gripper_blue_end
     effectors:
-      - effector: right_hand
-        position: [-0.03, 0.05, 0.047]
-        orientation_wxyz: [1, 0, 0, 0]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+      - effector: gripper
+        position: [-0.38, 0, 0.015]
+        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        posture: closed_0.11rad
+        fingers: {finger1_joint: 0.31, finger2_joint: -0.1603, finger3_joint: 0.1763}
   - id: 101
     class: one_arm
-    family: wrap_centre
+    family: gripper_blue_end
     effectors:
-      - effector: right_hand
-        position: [-0.03, -0.05, 0.047]
-        orientation_wxyz: [0, 0, 0, 1]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+      - effector: gripper
+        position: [-0.38, 0, 0.015]
+        orientation_wxyz: [0.707106781, 0, 0, -0.707106781]
+        posture: closed_0.11rad
+        fingers: {finger1_joint: 0.31, finger2_joint: -0.1603, finger3_joint: 0.1763}
   - id: 102
     class: one_arm
-    family: wrap_centre
+    family: gripper_blue_end
     effectors:
-      - effector: right_hand
-        position: [-0.03, 0.012728, 0.072983]
-        orientation_wxyz: [0.923879533, 0.382683432, 0, 0]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+      - effector: gripper
+        position: [-0.34, 0, 0.015]
+        orientation_wxyz: [0.5, 0.5, 0.5, -0.5]
+        posture: closed_0.01rad
+        fingers: {finger1_joint: 0.31, finger2_joint: -0.1137, finger3_joint: -0.1603}
   - id: 103
     class: one_arm
-    family: wrap_centre
+    family: gripper_blue_end
     effectors:
-      - effector: right_hand
-        position: [-0.03, -0.057983, 0.002272]
-        orientation_wxyz: [0, 0, -0.382683432, 0.923879533]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+      - effector: gripper
+        position: [-0.34, 0, 0.015]
+        orientation_wxyz: [0.27059805, 0.653281482, 0.653281482, -0.27059805]
+        posture: closed_0.01rad
+        fingers: {finger1_joint: 0.31, finger2_joint: -0.1137, finger3_joint: -0.1603}
   - id: 104
     class: one_arm
-    family: wrap_centre
+    family: gripper_blue_end
     effectors:
-      - effector: right_hand
-        position: [-0.03, -0.032, 0.065]
-        orientation_wxyz: [0.707106781, 0.707106781, 0, 0]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+      - effector: gripper
+        position: [-0.34, 0, 0.015]
+        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
+        posture: closed_0.01rad
+        fingers: {finger1_joint: 0.31, finger2_joint: -0.1137, finger3_joint: -0.1603}
   - id: 105
     class: one_arm
-    family: wrap_centre
+    family: gripper_blue_end
     effectors:
-      - effector: right_hand
-        position: [-0.03, -0.032, -0.035]
-        orientation_wxyz: [0, 0, -0.707106781, 0.707106781]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+      - effector: gripper
+        position: [-0.34, 0, 0.015]
+        orientation_wxyz: [0.27059805, -0.653281482, -0.653281482, -0.27059805]
+        posture: closed_0.01rad
+        fingers: {finger1_joint: 0.31, finger2_joint: -0.1137, finger3_joint: -0.1603}
   - id: 106
     class: one_arm
-    family: wrap_centre
+    family: gripper_blue_end
     effectors:
-      - effector: right_hand
-        position: [-0.03, -0.05, -0.017]
-        orientation_wxyz: [0, 1, 0, 0]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
+      - effector: gripper
+        position: [-0.34, 0, 0.015]
+        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        posture: closed_0.01rad
+        fingers: {finger1_joint: 0.31, finger2_joint: -0.1137, finger3_joint: -0.1603}
   - id: 107
     class: one_arm
-    family: wrap_centre
-    effectors:
-      - effector: right_hand
-        position: [-0.03, 0.05, -0.017]
-        orientation_wxyz: [0, 0, 1, 0]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
-  - id: 108
-    class: one_arm
-    family: wrap_centre
-    effectors:
-      - effector: right_hand
-        position: [0.03, 0.032, -0.035]
-        orientation_wxyz: [0.707106781, -0.707106781, 0, 0]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
-  - id: 109
-    class: one_arm
-    family: wrap_centre
-    effectors:
-      - effector: right_hand
-        position: [0.03, 0.032, 0.065]
-        orientation_wxyz: [0, 0, 0.707106781, 0.707106781]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
-  - id: 110
-    class: one_arm
-    family: wrap_centre
-    effectors:
-      - effector: right_hand
-        position: [0.03, 0.057983, 0.002272]
-        orientation_wxyz: [0.923879533, -0.382683432, 0, 0]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
-  - id: 111
-    class: one_arm
-    family: wrap_centre
-    effectors:
-      - effector: right_hand
-        position: [0.03, -0.012728, 0.072983]
-        orientation_wxyz: [0, 0, 0.382683432, 0.923879533]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
-  - id: 112
-    class: one_arm
-    family: wrap_centre
-    effectors:
-      - effector: right_hand
-        position: [0.03, 0.05, 0.047]
-        orientation_wxyz: [1, 0, 0, 0]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
-  - id: 113
-    class: one_arm
-    family: wrap_centre
-    effectors:
-      - effector: right_hand
-        position: [0.03, -0.05, 0.047]
-        orientation_wxyz: [0, 0, 0, 1]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
-  - id: 114
-    class: one_arm
-    family: wrap_centre
-    effectors:
-      - effector: right_hand
-        position: [0.03, 0.012728, 0.072983]
-        orientation_wxyz: [0.923879533, 0.382683432, 0, 0]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
-  - id: 115
-    class: one_arm
-    family: wrap_centre
-    effectors:
-      - effector: right_hand
-        position: [0.03, -0.057983, 0.002272]
-        orientation_wxyz: [0, 0, -0.382683432, 0.923879533]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
-  - id: 116
-    class: one_arm
-    family: wrap_centre
-    effectors:
-      - effector: right_hand
-        position: [0.03, -0.032, 0.065]
-        orientation_wxyz: [0.707106781, 0.707106781, 0, 0]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
-  - id: 117
-    class: one_arm
-    family: wrap_centre
-    effectors:
-      - effector: right_hand
-        position: [0.03, -0.032, -0.035]
-        orientation_wxyz: [0, 0, -0.707106781, 0.707106781]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
-  - id: 118
-    class: one_arm
-    family: wrap_centre
-    effectors:
-      - effector: right_hand
-        position: [0.03, -0.05, -0.017]
-        orientation_wxyz: [0, 1, 0, 0]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
-  - id: 119
-    class: one_arm
-    family: wrap_centre
-    effectors:
-      - effector: right_hand
-        position: [0.03, 0.05, -0.017]
-        orientation_wxyz: [0, 0, 1, 0]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
-  - id: 120
-    class: one_arm
-    family: wrap_blue_end
-    effectors:
-      - effector: right_hand
-        position: [-0.38, 0.032, -0.035]
-        orientation_wxyz: [0.707106781, -0.707106781, 0, 0]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
-  - id: 121
-    class: one_arm
-    family: wrap_blue_end
-    effectors:
-      - effector: right_hand
-        position: [-0.38, 0.032, 0.065]
-        orientation_wxyz: [0, 0, 0.707106781, 0.707106781]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
-  - id: 122
-    class: one_arm
-    family: wrap_blue_end
-    effectors:
-      - effector: right_hand
-        position: [-0.38, 0.057983, 0.002272]
-        orientation_wxyz: [0.923879533, -0.382683432, 0, 0]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
-  - id: 123
-    class: one_arm
-    family: wrap_blue_end
-    effectors:
-      - effector: right_hand
-        position: [-0.38, -0.012728, 0.072983]
-        orientation_wxyz: [0, 0, 0.382683432, 0.923879533]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
-  - id: 124
-    class: one_arm
-    family: wrap_blue_end
-    effectors:
-      - effector: right_hand
-        position: [-0.38, 0.05, 0.047]
-        orientation_wxyz: [1, 0, 0, 0]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
-  - id: 125
-    class: one_arm
-    family: wrap_blue_end
-    effectors:
-      - effector: right_hand
-        position: [-0.38, -0.05, 0.047]
-        orientation_wxyz: [0, 0, 0, 1]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
-  - id: 126
-    class: one_arm
-    family: wrap_blue_end
-    effectors:
-      - effector: right_hand
-        position: [-0.38, 0.012728, 0.072983]
-        orientation_wxyz: [0.923879533, 0.382683432, 0, 0]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
-  - id: 127
-    class: one_arm
-    family: wrap_blue_end
-    effectors:
-      - effector: right_hand
-        position: [-0.38, -0.057983, 0.002272]
-        orientation_wxyz: [0, 0, -0.382683432, 0.923879533]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
-  - id: 128
-    class: one_arm
-    family: wrap_blue_end
-    effectors:
-      - effector: right_hand
-        position: [-0.38, -0.032, 0.065]
-        orientation_wxyz: [0.707106781, 0.707106781, 0, 0]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
-  - id: 129
-    class: one_arm
-    family: wrap_blue_end
-    effectors:
-      - effector: right_hand
-        position: [-0.38, -0.032, -0.035]
-        orientation_wxyz: [0, 0, -0.707106781, 0.707106781]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
-  - id: 130
-    class: one_arm
-    family: wrap_blue_end
-    effectors:
-      - effector: right_hand
-        position: [-0.38, -0.05, -0.017]
-        orientation_wxyz: [0, 1, 0, 0]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
-  - id: 131
-    class: one_arm
-    family: wrap_blue_end
-    effectors:
-      - effector: right_hand
-        position: [-0.38, 0.05, -0.017]
-        orientation_wxyz: [0, 0, 1, 0]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
-  - id: 132
-    class: one_arm
-    family: wrap_blue_end
-    effectors:
-      - effector: right_hand
-        position: [-0.34, 0.032, -0.035]
-        orientation_wxyz: [0.707106781, -0.707106781, 0, 0]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
-  - id: 133
-    class: one_arm
-    family: wrap_blue_end
-    effectors:
-      - effector: right_hand
-        position: [-0.34, 0.032, 0.065]
-        orientation_wxyz: [0, 0, 0.707106781, 0.707106781]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
-  - id: 134
-    class: one_arm
-    family: wrap_blue_end
-    effectors:
-      - effector: right_hand
-        position: [-0.34, 0.057983, 0.002272]
-        orientation_wxyz: [0.923879533, -0.382683432, 0, 0]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
-  - id: 135
-    class: one_arm
-    family: wrap_blue_end
-    effectors:
-      - effector: right_hand
-        position: [-0.34, -0.012728, 0.072983]
-        orientation_wxyz: [0, 0, 0.382683432, 0.923879533]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
-  - id: 136
-    class: one_arm
-    family: wrap_blue_end
-    effectors:
-      - effector: right_hand
-        position: [-0.34, 0.05, 0.047]
-        orientation_wxyz: [1, 0, 0, 0]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
-  - id: 137
-    class: one_arm
-    family: wrap_blue_end
-    effectors:
-      - effector: right_hand
-        position: [-0.34, -0.05, 0.047]
-        orientation_wxyz: [0, 0, 0, 1]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
-  - id: 138
-    class: one_arm
-    family: wrap_blue_end
-    effectors:
-      - effector: right_hand
-        position: [-0.34, 0.012728, 0.072983]
-        orientation_wxyz: [0.923879533, 0.382683432, 0, 0]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
-  - id: 139
-    class: one_arm
-    family: wrap_blue_end
-    effectors:
-      - effector: right_hand
-        position: [-0.34, -0.057983, 0.002272]
-        orientation_wxyz: [0, 0, -0.382683432, 0.923879533]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
-  - id: 140
-    class: one_arm
-    family: wrap_blue_end
-    effectors:
-      - effector: right_hand
-        position: [-0.34, -0.032, 0.065]
-        orientation_wxyz: [0.707106781, 0.707106781, 0, 0]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
-  - id: 141
-    class: one_arm
-    family: wrap_blue_end
-    effectors:
-      - effector: right_hand
-        position: [-0.34, -0.032, -0.035]
-        orientation_wxyz: [0, 0, -0.707106781, 0.707106781]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
-  - id: 142
-    class: one_arm
-    family: wrap_blue_end
-    effectors:
-      - effector: right_hand
-        position: [-0.34, -0.05, -0.017]
-        orientation_wxyz: [0, 1, 0, 0]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
-  - id: 143
-    class: one_arm
-    family: wrap_blue_end
-    effectors:
-      - effector: right_hand
-        position: [-0.34, 0.05, -0.017]
-        orientation_wxyz: [0, 0, 1, 0]
-        posture: wrap_30mm
-        fingers: {thumbMetacarpal: 1.1, thumbProximal: 0.45, thumbDistal: 0.5, indexProximal: 1.2643, indexSpread: 0, indexIntermediate: 1.8477, indexDistal: 1.0445, middleProximal: 1.4119, middleSpread: 0, middleIntermediate: 1.9199, middleDistal: 1.0858, ringProximal: 1.1751, ringSpread: 0, ringIntermediate: 1.7931, ringDistal: 1.0616, littleProximal: 0.8617, littleSpread: 0, littleIntermediate: 1.3495, littleDistal: 0.9259}
-  - id: 144
-    class: one_arm
-    family: gripper_red_end
-    effectors:
-      - effector: gripper
-        position: [0.34, 0, 0.015]
-        orientation_wxyz: [0.707106781, 0.707106781, 0, 0]
-        posture: closed_on_15mm
-        fingers: {finger1_joint: 0.2977, finger2_joint: 0.2977, finger3_joint: 0.2977}
-  - id: 145
-    class: one_arm
-    family: gripper_red_end
-    effectors:
-      - effector: gripper
-        position: [0.34, 0, 0.015]
-        orientation_wxyz: [0.382683432, 0.923879533, 0, 0]
-        posture: closed_on_15mm
-        fingers: {finger1_joint: 0.2977, finger2_joint: 0.2977, finger3_joint: 0.2977}
-  - id: 146
-    class: one_arm
-    family: gripper_red_end
-    effectors:
-      - effector: gripper
-        position: [0.34, 0, 0.015]
-        orientation_wxyz: [0, 1, 0, 0]
-        posture: closed_on_15mm
-        fingers: {finger1_joint: 0.2977, finger2_joint: 0.2977, finger3_joint: 0.2977}
-  - id: 147
-    class: one_arm
-    family: gripper_red_end
-    effectors:
-      - effector: gripper
-        position: [0.34, 0, 0.015]
-        orientation_wxyz: [0.382683432, -0.923879533, 0, 0]
-        posture: closed_on_15mm
-        fingers: {finger1_joint: 0.2977, finger2_joint: 0.2977, finger3_joint: 0.2977}
-  - id: 148
-    class: one_arm
-    family: gripper_red_end
-    effectors:
-      - effector: gripper
-        position: [0.34, 0, 0.015]
-        orientation_wxyz: [0.707106781, -0.707106781, 0, 0]
-        posture: closed_on_15mm
-        fingers: {finger1_joint: 0.2977, finger2_joint: 0.2977, finger3_joint: 0.2977}
-  - id: 149
-    class: one_arm
-    family: gripper_red_end
-    effectors:
-      - effector: gripper
-        position: [0.34, 0, 0.015]
-        orientation_wxyz: [1, 0, 0, 0]
-        posture: closed_on_15mm
-        fingers: {finger1_joint: 0.2977, finger2_joint: 0.2977, finger3_joint: 0.2977}
-  - id: 150
-    class: one_arm
-    family: gripper_red_end
-    effectors:
-      - effector: gripper
-        position: [0.38, 0, 0.015]
-        orientation_wxyz: [0.707106781, 0.707106781, 0, 0]
-        posture: closed_on_15mm
-        fingers: {finger1_joint: 0.2977, finger2_joint: 0.2977, finger3_joint: 0.2977}
-  - id: 151
-    class: one_arm
-    family: gripper_red_end
-    effectors:
-      - effector: gripper
-        position: [0.38, 0, 0.015]
-        orientation_wxyz: [0.382683432, 0.923879533, 0, 0]
-        posture: closed_on_15mm
-        fingers: {finger1_joint: 0.2977, finger2_joint: 0.2977, finger3_joint: 0.2977}
-  - id: 152
-    class: one_arm
-    family: gripper_red_end
-    effectors:
-      - effector: gripper
-        position: [0.38, 0, 0.015]
-        orientation_wxyz: [0, 1, 0, 0]
-        posture: closed_on_15mm
-        fingers: {finger1_joint: 0.2977, finger2_joint: 0.2977, finger3_joint: 0.2977}
-  - id: 153
-    class: one_arm
-    family: gripper_red_end
-    effectors:
-      - effector: gripper
-        position: [0.38, 0, 0.015]
-        orientation_wxyz: [0.382683432, -0.923879533, 0, 0]
-        posture: closed_on_15mm
-        fingers: {finger1_joint: 0.2977, finger2_joint: 0.2977, finger3_joint: 0.2977}
-  - id: 154
-    class: one_arm
-    family: gripper_red_end
-    effectors:
-      - effector: gripper
-        position: [0.38, 0, 0.015]
-        orientation_wxyz: [0.707106781, -0.707106781, 0, 0]
-        posture: closed_on_15mm
-        fingers: {finger1_joint: 0.2977, finger2_joint: 0.2977, finger3_joint: 0.2977}
-  - id: 155
-    class: one_arm
-    family: gripper_red_end
-    effectors:
-      - effector: gripper
-        position: [0.38, 0, 0.015]
-        orientation_wxyz: [1, 0, 0, 0]
-        posture: closed_on_15mm
-        fingers: {finger1_joint: 0.2977, finger2_joint: 0.2977, finger3_joint: 0.2977}
-  - id: 156
-    class: one_arm
-    family: gripper_centre
-    effectors:
-      - effector: gripper
-        position: [-0.03, 0, 0.015]
-        orientation_wxyz: [0.707106781, 0.707106781, 0, 0]
-        posture: closed_on_15mm
-        fingers: {finger1_joint: 0.2977, finger2_joint: 0.2977, finger3_joint: 0.2977}
-  - id: 157
-    class: one_arm
-    family: gripper_centre
-    effectors:
-      - effector: gripper
-        position: [-0.03, 0, 0.015]
-        orientation_wxyz: [0.382683432, 0.923879533, 0, 0]
-        posture: closed_on_15mm
-        fingers: {finger1_joint: 0.2977, finger2_joint: 0.2977, finger3_joint: 0.2977}
-  - id: 158
-    class: one_arm
-    family: gripper_centre
-    effectors:
-      - effector: gripper
-        position: [-0.03, 0, 0.015]
-        orientation_wxyz: [0, 1, 0, 0]
-        posture: closed_on_15mm
-        fingers: {finger1_joint: 0.2977, finger2_joint: 0.2977, finger3_joint: 0.2977}
-  - id: 159
-    class: one_arm
-    family: gripper_centre
-    effectors:
-      - effector: gripper
-        position: [-0.03, 0, 0.015]
-        orientation_wxyz: [0.382683432, -0.923879533, 0, 0]
-        posture: closed_on_15mm
-        fingers: {finger1_joint: 0.2977, finger2_joint: 0.2977, finger3_joint: 0.2977}
-  - id: 160
-    class: one_arm
-    family: gripper_centre
-    effectors:
-      - effector: gripper
-        position: [-0.03, 0, 0.015]
-        orientation_wxyz: [0.707106781, -0.707106781, 0, 0]
-        posture: closed_on_15mm
-        fingers: {finger1_joint: 0.2977, finger2_joint: 0.2977, finger3_joint: 0.2977}
-  - id: 161
-    class: one_arm
-    family: gripper_centre
-    effectors:
-      - effector: gripper
-        position: [-0.03, 0, 0.015]
-        orientation_wxyz: [1, 0, 0, 0]
-        posture: closed_on_15mm
-        fingers: {finger1_joint: 0.2977, finger2_joint: 0.2977, finger3_joint: 0.2977}
-  - id: 162
-    class: one_arm
-    family: gripper_centre
-    effectors:
-      - effector: gripper
-        position: [0.03, 0, 0.015]
-        orientation_wxyz: [0.707106781, 0.707106781, 0, 0]
-        posture: closed_on_15mm
-        fingers: {finger1_joint: 0.2977, finger2_joint: 0.2977, finger3_joint: 0.2977}
-  - id: 163
-    class: one_arm
-    family: gripper_centre
-    effectors:
-      - effector: gripper
-        position: [0.03, 0, 0.015]
-        orientation_wxyz: [0.382683432, 0.923879533, 0, 0]
-        posture: closed_on_15mm
-        fingers: {finger1_joint: 0.2977, finger2_joint: 0.2977, finger3_joint: 0.2977}
-  - id: 164
-    class: one_arm
-    family: gripper_centre
-    effectors:
-      - effector: gripper
-        position: [0.03, 0, 0.015]
-        orientation_wxyz: [0, 1, 0, 0]
-        posture: closed_on_15mm
-        fingers: {finger1_joint: 0.2977, finger2_joint: 0.2977, finger3_joint: 0.2977}
-  - id: 165
-    class: one_arm
-    family: gripper_centre
-    effectors:
-      - effector: gripper
-        position: [0.03, 0, 0.015]
-        orientation_wxyz: [0.382683432, -0.923879533, 0, 0]
-        posture: closed_on_15mm
-        fingers: {finger1_joint: 0.2977, finger2_joint: 0.2977, finger3_joint: 0.2977}
-  - id: 166
-    class: one_arm
-    family: gripper_centre
-    effectors:
-      - effector: gripper
-        position: [0.03, 0, 0.015]
-        orientation_wxyz: [0.707106781, -0.707106781, 0, 0]
-        posture: closed_on_15mm
-        fingers: {finger1_joint: 0.2977, finger2_joint: 0.2977, finger3_joint: 0.2977}
-  - id: 167
-    class: one_arm
-    family: gripper_centre
-    effectors:
-      - effector: gripper
-        position: [0.03, 0, 0.015]
-        orientation_wxyz: [1, 0, 0, 0]
-        posture: closed_on_15mm
-        fingers: {finger1_joint: 0.2977, finger2_joint: 0.2977, finger3_joint: 0.2977}
-  - id: 168
-    class: one_arm
-    family: gripper_blue_end
-    effectors:
-      - effector: gripper
-        position: [-0.38, 0, 0.015]
-        orientation_wxyz: [0.707106781, 0.707106781, 0, 0]
-        posture: closed_on_15mm
-        fingers: {finger1_joint: 0.2977, finger2_joint: 0.2977, finger3_joint: 0.2977}
-  - id: 169
-    class: one_arm
-    family: gripper_blue_end
-    effectors:
-      - effector: gripper
-        position: [-0.38, 0, 0.015]
-        orientation_wxyz: [0.382683432, 0.923879533, 0, 0]
-        posture: closed_on_15mm
-        fingers: {finger1_joint: 0.2977, finger2_joint: 0.2977, finger3_joint: 0.2977}
-  - id: 170
-    class: one_arm
-    family: gripper_blue_end
-    effectors:
-      - effector: gripper
-        position: [-0.38, 0, 0.015]
-        orientation_wxyz: [0, 1, 0, 0]
-        posture: closed_on_15mm
-        fingers: {finger1_joint: 0.2977, finger2_joint: 0.2977, finger3_joint: 0.2977}
-  - id: 171
-    class: one_arm
-    family: gripper_blue_end
-    effectors:
-      - effector: gripper
-        position: [-0.38, 0, 0.015]
-        orientation_wxyz: [0.382683432, -0.923879533, 0, 0]
-        posture: closed_on_15mm
-        fingers: {finger1_joint: 0.2977, finger2_joint: 0.2977, finger3_joint: 0.2977}
-  - id: 172
-    class: one_arm
-    family: gripper_blue_end
-    effectors:
-      - effector: gripper
-        position: [-0.38, 0, 0.015]
-        orientation_wxyz: [0.707106781, -0.707106781, 0, 0]
-        posture: closed_on_15mm
-        fingers: {finger1_joint: 0.2977, finger2_joint: 0.2977, finger3_joint: 0.2977}
-  - id: 173
-    class: one_arm
-    family: gripper_blue_end
-    effectors:
-      - effector: gripper
-        position: [-0.38, 0, 0.015]
-        orientation_wxyz: [1, 0, 0, 0]
-        posture: closed_on_15mm
-        fingers: {finger1_joint: 0.2977, finger2_joint: 0.2977, finger3_joint: 0.2977}
-  - id: 174
-    class: one_arm
     family: gripper_blue_end
     effectors:
       - effector: gripper
         position: [-0.34, 0, 0.015]
-        orientation_wxyz: [0.707106781, 0.707106781, 0, 0]
-        posture: closed_on_15mm
-        fingers: {finger1_joint: 0.2977, finger2_joint: 0.2977, finger3_joint: 0.2977}
-  - id: 175
-    class: one_arm
-    family: gripper_blue_end
-    effectors:
-      - effector: gripper
-        position: [-0.34, 0, 0.015]
-        orientation_wxyz: [0.382683432, 0.923879533, 0, 0]
-        posture: closed_on_15mm
-        fingers: {finger1_joint: 0.2977, finger2_joint: 0.2977, finger3_joint: 0.2977}
-  - id: 176
-    class: one_arm
-    family: gripper_blue_end
-    effectors:
-      - effector: gripper
-        position: [-0.34, 0, 0.015]
-        orientation_wxyz: [0, 1, 0, 0]
-        posture: closed_on_15mm
-        fingers: {finger1_joint: 0.2977, finger2_joint: 0.2977, finger3_joint: 0.2977}
-  - id: 177
-    class: one_arm
-    family: gripper_blue_end
-    effectors:
-      - effector: gripper
-        position: [-0.34, 0, 0.015]
-        orientation_wxyz: [0.382683432, -0.923879533, 0, 0]
-        posture: closed_on_15mm
-        fingers: {finger1_joint: 0.2977, finger2_joint: 0.2977, finger3_joint: 0.2977}
-  - id: 178
-    class: one_arm
-    family: gripper_blue_end
-    effectors:
-      - effector: gripper
-        position: [-0.34, 0, 0.015]
-        orientation_wxyz: [0.707106781, -0.707106781, 0, 0]
-        posture: closed_on_15mm
-        fingers: {finger1_joint: 0.2977, finger2_joint: 0.2977, finger3_joint: 0.2977}
-  - id: 179
-    class: one_arm
-    family: gripper_blue_end
-    effectors:
-      - effector: gripper
-        position: [-0.34, 0, 0.015]
-        orientation_wxyz: [1, 0, 0, 0]
-        posture: closed_on_15mm
-        fingers: {finger1_joint: 0.2977, finger2_joint: 0.2977, finger3_joint: 0.2977}
+        orientation_wxyz: [0.707106781, 0, 0, -0.707106781]
+        posture: closed_0.01rad
+        fingers: {finger1_joint: 0.31, finger2_joint: -0.1137, finger3_joint: -0.1603}

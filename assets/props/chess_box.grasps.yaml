@@ -4,5285 +4,7337 @@ asset: chess_box.glb
 frame: object frame, Z up, X forward, origin at the bottom centre of the bounding box, metres
 poses: object_from_effector; left_hand/right_hand = that hand bone's frame (../human/human.rig.yaml), gripper = link 'tool' of ../robots/arm6/arm6.urdf
 rule: "two_arm: palms on opposite faces (4 ordered face pairs x 7 station pairs x thumb tilt -30/0/+30 deg); three_arm: palms on the long faces (2 orders x 3 stations x 3 tilts) x the gripper on an end handle (2 ends x 3 stations x from outside/above)"
-counts: {total: 300, one_arm: 0, two_arm: 84, three_arm: 216}
+counts: {total: 408, one_arm: 0, two_arm: 84, three_arm: 324}
 grasps:
   - id: 0
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [-0.167051, 0.167, 0.02]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [-0.165429, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.167051, -0.167, 0.07]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [-0.168673, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
   - id: 1
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [-0.17375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.17375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.17375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.17375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 2
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [-0.167051, 0.167, 0.07]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.168673, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [-0.167051, -0.167, 0.02]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.165429, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 3
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [-0.043301, 0.167, 0.02]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [-0.041679, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.043301, -0.167, 0.07]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [-0.044923, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
   - id: 4
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [-0.05, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.05, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.05, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.05, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 5
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [-0.043301, 0.167, 0.07]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.044923, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [-0.043301, -0.167, 0.02]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.041679, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 6
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [0.080449, 0.167, 0.02]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [0.082071, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.080449, -0.167, 0.07]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [0.078827, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
   - id: 7
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [0.07375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [0.07375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.07375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [0.07375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 8
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [0.080449, 0.167, 0.07]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [0.078827, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.080449, -0.167, 0.02]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [0.082071, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 9
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [-0.167051, 0.167, 0.02]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [-0.165429, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.043301, -0.167, 0.07]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [-0.044923, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
   - id: 10
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [-0.17375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.17375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.05, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.05, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 11
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [-0.167051, 0.167, 0.07]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.168673, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [-0.043301, -0.167, 0.02]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.041679, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 12
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [-0.043301, 0.167, 0.02]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [-0.041679, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.167051, -0.167, 0.07]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [-0.168673, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
   - id: 13
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [-0.05, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.05, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.17375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.17375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 14
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [-0.043301, 0.167, 0.07]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.044923, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [-0.167051, -0.167, 0.02]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.165429, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 15
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [-0.043301, 0.167, 0.02]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [-0.041679, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.080449, -0.167, 0.07]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [0.078827, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
   - id: 16
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [-0.05, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.05, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.07375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [0.07375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 17
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [-0.043301, 0.167, 0.07]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.044923, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.080449, -0.167, 0.02]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [0.082071, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 18
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [0.080449, 0.167, 0.02]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [0.082071, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.043301, -0.167, 0.07]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [-0.044923, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
   - id: 19
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [0.07375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [0.07375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.05, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.05, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 20
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [0.080449, 0.167, 0.07]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [0.078827, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [-0.043301, -0.167, 0.02]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.041679, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 21
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [-0.080449, -0.167, 0.02]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [-0.082071, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.080449, 0.167, 0.07]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [-0.078827, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
   - id: 22
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [-0.07375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.07375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.07375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.07375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 23
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [-0.080449, -0.167, 0.07]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.078827, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [-0.080449, 0.167, 0.02]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.082071, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 24
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [0.043301, -0.167, 0.02]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [0.041679, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.043301, 0.167, 0.07]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [0.044923, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
   - id: 25
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [0.05, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [0.05, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.05, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [0.05, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 26
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [0.043301, -0.167, 0.07]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [0.044923, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.043301, 0.167, 0.02]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [0.041679, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 27
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [0.167051, -0.167, 0.02]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [0.165429, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.167051, 0.167, 0.07]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [0.168673, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
   - id: 28
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [0.17375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [0.17375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.17375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [0.17375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 29
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [0.167051, -0.167, 0.07]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [0.168673, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.167051, 0.167, 0.02]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [0.165429, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 30
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [-0.080449, -0.167, 0.02]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [-0.082071, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.043301, 0.167, 0.07]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [0.044923, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
   - id: 31
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [-0.07375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.07375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.05, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [0.05, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 32
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [-0.080449, -0.167, 0.07]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.078827, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.043301, 0.167, 0.02]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [0.041679, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 33
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [0.043301, -0.167, 0.02]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [0.041679, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.080449, 0.167, 0.07]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [-0.078827, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
   - id: 34
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [0.05, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [0.05, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.07375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.07375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 35
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [0.043301, -0.167, 0.07]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [0.044923, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [-0.080449, 0.167, 0.02]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.082071, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 36
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [0.043301, -0.167, 0.02]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [0.041679, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.167051, 0.167, 0.07]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [0.168673, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
   - id: 37
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [0.05, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [0.05, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.17375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [0.17375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 38
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [0.043301, -0.167, 0.07]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [0.044923, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.167051, 0.167, 0.02]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [0.165429, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 39
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [0.167051, -0.167, 0.02]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [0.165429, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.043301, 0.167, 0.07]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [0.044923, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
   - id: 40
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [0.17375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [0.17375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.05, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [0.05, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 41
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [0.167051, -0.167, 0.07]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [0.168673, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.043301, 0.167, 0.02]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [0.041679, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 42
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [0.242, -0.039199, 0.02]
+        position: [0.276565, -0.039199, 0.02]
         orientation_wxyz: [0.183012702, 0.683012702, 0.183012702, 0.683012702]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.2913, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.615, middleProximal: 0.8213, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.085, ringProximal: 0.8588, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.0325, littleProximal: 0.895, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.59}
       - effector: right_hand
-        position: [-0.242, -0.039199, 0.07]
+        position: [-0.276546, -0.039199, 0.07]
         orientation_wxyz: [0.683012702, 0.183012702, -0.683012702, -0.183012702]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0563, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.955, middleProximal: 0.895, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1025, ringProximal: 0.8425, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.015, littleProximal: 1.2013, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.535}
   - id: 43
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [0.242, -0.0325, 0.045]
+        position: [0.275743, -0.0325, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.9588, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.07, middleProximal: 0.9788, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.105, ringProximal: 0.8919, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.0788, littleProximal: 0.7694, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.242, -0.0325, 0.045]
+        position: [-0.275743, -0.0325, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.9588, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.07, middleProximal: 0.9788, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.105, ringProximal: 0.8919, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.0788, littleProximal: 0.7694, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 44
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [0.242, -0.039199, 0.07]
+        position: [0.276546, -0.039199, 0.07]
         orientation_wxyz: [0.183012702, -0.683012702, 0.183012702, -0.683012702]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0563, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.955, middleProximal: 0.895, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1025, ringProximal: 0.8425, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.015, littleProximal: 1.2013, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.535}
       - effector: right_hand
-        position: [-0.242, -0.039199, 0.02]
+        position: [-0.276565, -0.039199, 0.02]
         orientation_wxyz: [0.683012702, -0.183012702, -0.683012702, 0.183012702]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.2913, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.615, middleProximal: 0.8213, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.085, ringProximal: 0.8588, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.0325, littleProximal: 0.895, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.59}
   - id: 45
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [0.242, 0.043301, 0.02]
-        orientation_wxyz: [0.183012702, 0.683012702, 0.183012702, 0.683012702]
+        position: [0.280732, 0.041825, 0.017443]
+        orientation_wxyz: [0.198266891, 0.739942112, 0.166365675, 0.620885153]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5113, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.555, middleProximal: 0.985, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.23, ringProximal: 0.515, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.5269, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.242, 0.043301, 0.07]
+        position: [-0.278, 0.043301, 0.07]
         orientation_wxyz: [0.683012702, 0.183012702, -0.683012702, -0.183012702]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4888, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.5713, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.8588, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.955, littleProximal: 1.2125, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.4925}
   - id: 46
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [0.242, 0.05, 0.045]
+        position: [0.278, 0.05, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4888, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.4875, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.5044, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.59, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.242, 0.05, 0.045]
+        position: [-0.278, 0.05, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4888, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.4875, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.5044, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.59, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 47
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [0.242, 0.043301, 0.07]
+        position: [0.278, 0.043301, 0.07]
         orientation_wxyz: [0.183012702, -0.683012702, 0.183012702, -0.683012702]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4888, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.5713, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.8588, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.955, littleProximal: 1.2125, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.4925}
       - effector: right_hand
-        position: [-0.242, 0.043301, 0.02]
-        orientation_wxyz: [0.683012702, -0.183012702, -0.683012702, 0.183012702]
+        position: [-0.280732, 0.041825, 0.017443]
+        orientation_wxyz: [0.620885153, -0.166365675, -0.739942112, 0.198266891]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5113, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.555, middleProximal: 0.985, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.23, ringProximal: 0.515, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.5269, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 48
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [0.242, 0.125801, 0.02]
+        position: [0.276546, 0.125801, 0.02]
         orientation_wxyz: [0.183012702, 0.683012702, 0.183012702, 0.683012702]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.2913, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.615, middleProximal: 0.7963, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.05, ringProximal: 0.4856, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.07, littleSpread: 0, littleIntermediate: 0.0675, littleDistal: 0.2598}
       - effector: right_hand
-        position: [-0.242, 0.125801, 0.07]
+        position: [-0.276546, 0.125801, 0.07]
         orientation_wxyz: [0.683012702, 0.183012702, -0.683012702, -0.183012702]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2675, indexSpread: 0, indexIntermediate: 0.4194, indexDistal: 0, middleProximal: 0.5575, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.8425, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.015, littleProximal: 1.2013, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.535}
   - id: 49
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [0.242, 0.1325, 0.045]
+        position: [0.275743, 0.1325, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4606, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.13, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.105, ringProximal: 0.3375, ringSpread: 0, ringIntermediate: 0.2737, ringDistal: 0, littleProximal: 0.5538, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.242, 0.1325, 0.045]
+        position: [-0.275743, 0.1325, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4606, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.13, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.105, ringProximal: 0.3375, ringSpread: 0, ringIntermediate: 0.2737, ringDistal: 0, littleProximal: 0.5538, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 50
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [0.242, 0.125801, 0.07]
+        position: [0.276546, 0.125801, 0.07]
         orientation_wxyz: [0.183012702, -0.683012702, 0.183012702, -0.683012702]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2675, indexSpread: 0, indexIntermediate: 0.4194, indexDistal: 0, middleProximal: 0.5575, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.8425, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.015, littleProximal: 1.2013, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.535}
       - effector: right_hand
-        position: [-0.242, 0.125801, 0.02]
+        position: [-0.276546, 0.125801, 0.02]
         orientation_wxyz: [0.683012702, -0.183012702, -0.683012702, 0.183012702]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.2913, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.615, middleProximal: 0.7963, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.05, ringProximal: 0.4856, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.07, littleSpread: 0, littleIntermediate: 0.0675, littleDistal: 0.2598}
   - id: 51
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [0.242, -0.039199, 0.02]
+        position: [0.276565, -0.039199, 0.02]
         orientation_wxyz: [0.183012702, 0.683012702, 0.183012702, 0.683012702]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.2913, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.615, middleProximal: 0.8213, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.085, ringProximal: 0.8588, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.0325, littleProximal: 0.895, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.59}
       - effector: right_hand
-        position: [-0.242, 0.043301, 0.07]
+        position: [-0.278, 0.043301, 0.07]
         orientation_wxyz: [0.683012702, 0.183012702, -0.683012702, -0.183012702]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4888, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.5713, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.8588, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.955, littleProximal: 1.2125, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.4925}
   - id: 52
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [0.242, -0.0325, 0.045]
+        position: [0.275743, -0.0325, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.9588, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.07, middleProximal: 0.9788, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.105, ringProximal: 0.8919, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.0788, littleProximal: 0.7694, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.242, 0.05, 0.045]
+        position: [-0.278, 0.05, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4888, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.4875, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.5044, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.59, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 53
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [0.242, -0.039199, 0.07]
+        position: [0.276546, -0.039199, 0.07]
         orientation_wxyz: [0.183012702, -0.683012702, 0.183012702, -0.683012702]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0563, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.955, middleProximal: 0.895, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1025, ringProximal: 0.8425, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.015, littleProximal: 1.2013, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.535}
       - effector: right_hand
-        position: [-0.242, 0.043301, 0.02]
-        orientation_wxyz: [0.683012702, -0.183012702, -0.683012702, 0.183012702]
+        position: [-0.280732, 0.041825, 0.017443]
+        orientation_wxyz: [0.620885153, -0.166365675, -0.739942112, 0.198266891]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5113, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.555, middleProximal: 0.985, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.23, ringProximal: 0.515, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.5269, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 54
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [0.242, 0.043301, 0.02]
-        orientation_wxyz: [0.183012702, 0.683012702, 0.183012702, 0.683012702]
+        position: [0.280732, 0.041825, 0.017443]
+        orientation_wxyz: [0.198266891, 0.739942112, 0.166365675, 0.620885153]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5113, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.555, middleProximal: 0.985, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.23, ringProximal: 0.515, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.5269, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.242, -0.039199, 0.07]
+        position: [-0.276546, -0.039199, 0.07]
         orientation_wxyz: [0.683012702, 0.183012702, -0.683012702, -0.183012702]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0563, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.955, middleProximal: 0.895, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1025, ringProximal: 0.8425, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.015, littleProximal: 1.2013, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.535}
   - id: 55
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [0.242, 0.05, 0.045]
+        position: [0.278, 0.05, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4888, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.4875, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.5044, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.59, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.242, -0.0325, 0.045]
+        position: [-0.275743, -0.0325, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.9588, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.07, middleProximal: 0.9788, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.105, ringProximal: 0.8919, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.0788, littleProximal: 0.7694, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 56
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [0.242, 0.043301, 0.07]
+        position: [0.278, 0.043301, 0.07]
         orientation_wxyz: [0.183012702, -0.683012702, 0.183012702, -0.683012702]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4888, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.5713, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.8588, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.955, littleProximal: 1.2125, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.4925}
       - effector: right_hand
-        position: [-0.242, -0.039199, 0.02]
+        position: [-0.276565, -0.039199, 0.02]
         orientation_wxyz: [0.683012702, -0.183012702, -0.683012702, 0.183012702]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.2913, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.615, middleProximal: 0.8213, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.085, ringProximal: 0.8588, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.0325, littleProximal: 0.895, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.59}
   - id: 57
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [0.242, 0.043301, 0.02]
-        orientation_wxyz: [0.183012702, 0.683012702, 0.183012702, 0.683012702]
+        position: [0.280732, 0.041825, 0.017443]
+        orientation_wxyz: [0.198266891, 0.739942112, 0.166365675, 0.620885153]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5113, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.555, middleProximal: 0.985, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.23, ringProximal: 0.515, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.5269, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.242, 0.125801, 0.07]
+        position: [-0.276546, 0.125801, 0.07]
         orientation_wxyz: [0.683012702, 0.183012702, -0.683012702, -0.183012702]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2675, indexSpread: 0, indexIntermediate: 0.4194, indexDistal: 0, middleProximal: 0.5575, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.8425, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.015, littleProximal: 1.2013, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.535}
   - id: 58
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [0.242, 0.05, 0.045]
+        position: [0.278, 0.05, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4888, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.4875, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.5044, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.59, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.242, 0.1325, 0.045]
+        position: [-0.275743, 0.1325, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4606, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.13, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.105, ringProximal: 0.3375, ringSpread: 0, ringIntermediate: 0.2737, ringDistal: 0, littleProximal: 0.5538, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 59
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [0.242, 0.043301, 0.07]
+        position: [0.278, 0.043301, 0.07]
         orientation_wxyz: [0.183012702, -0.683012702, 0.183012702, -0.683012702]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4888, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.5713, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.8588, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.955, littleProximal: 1.2125, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.4925}
       - effector: right_hand
-        position: [-0.242, 0.125801, 0.02]
+        position: [-0.276546, 0.125801, 0.02]
         orientation_wxyz: [0.683012702, -0.183012702, -0.683012702, 0.183012702]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.2913, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.615, middleProximal: 0.7963, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.05, ringProximal: 0.4856, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.07, littleSpread: 0, littleIntermediate: 0.0675, littleDistal: 0.2598}
   - id: 60
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [0.242, 0.125801, 0.02]
+        position: [0.276546, 0.125801, 0.02]
         orientation_wxyz: [0.183012702, 0.683012702, 0.183012702, 0.683012702]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.2913, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.615, middleProximal: 0.7963, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.05, ringProximal: 0.4856, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.07, littleSpread: 0, littleIntermediate: 0.0675, littleDistal: 0.2598}
       - effector: right_hand
-        position: [-0.242, 0.043301, 0.07]
+        position: [-0.278, 0.043301, 0.07]
         orientation_wxyz: [0.683012702, 0.183012702, -0.683012702, -0.183012702]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4888, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.5713, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.8588, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.955, littleProximal: 1.2125, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.4925}
   - id: 61
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [0.242, 0.1325, 0.045]
+        position: [0.275743, 0.1325, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4606, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.13, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.105, ringProximal: 0.3375, ringSpread: 0, ringIntermediate: 0.2737, ringDistal: 0, littleProximal: 0.5538, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.242, 0.05, 0.045]
+        position: [-0.278, 0.05, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4888, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.4875, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.5044, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.59, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 62
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [0.242, 0.125801, 0.07]
+        position: [0.276546, 0.125801, 0.07]
         orientation_wxyz: [0.183012702, -0.683012702, 0.183012702, -0.683012702]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2675, indexSpread: 0, indexIntermediate: 0.4194, indexDistal: 0, middleProximal: 0.5575, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.8425, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.015, littleProximal: 1.2013, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.535}
       - effector: right_hand
-        position: [-0.242, 0.043301, 0.02]
-        orientation_wxyz: [0.683012702, -0.183012702, -0.683012702, 0.183012702]
+        position: [-0.280732, 0.041825, 0.017443]
+        orientation_wxyz: [0.620885153, -0.166365675, -0.739942112, 0.198266891]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5113, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.555, middleProximal: 0.985, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.23, ringProximal: 0.515, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.5269, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 63
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [-0.242, -0.125801, 0.02]
+        position: [-0.276546, -0.125801, 0.02]
         orientation_wxyz: [0.683012702, 0.183012702, -0.683012702, -0.183012702]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.2913, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.615, middleProximal: 0.7963, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.05, ringProximal: 0.4856, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.07, littleSpread: 0, littleIntermediate: 0.0675, littleDistal: 0.2598}
       - effector: right_hand
-        position: [0.242, -0.125801, 0.07]
+        position: [0.276546, -0.125801, 0.07]
         orientation_wxyz: [0.183012702, 0.683012702, 0.183012702, 0.683012702]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2675, indexSpread: 0, indexIntermediate: 0.4194, indexDistal: 0, middleProximal: 0.5575, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.8425, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.015, littleProximal: 1.2013, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.535}
   - id: 64
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [-0.242, -0.1325, 0.045]
+        position: [-0.275743, -0.1325, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4606, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.13, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.105, ringProximal: 0.3375, ringSpread: 0, ringIntermediate: 0.2737, ringDistal: 0, littleProximal: 0.5538, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.242, -0.1325, 0.045]
+        position: [0.275743, -0.1325, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4606, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.13, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.105, ringProximal: 0.3375, ringSpread: 0, ringIntermediate: 0.2737, ringDistal: 0, littleProximal: 0.5538, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 65
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [-0.242, -0.125801, 0.07]
+        position: [-0.276546, -0.125801, 0.07]
         orientation_wxyz: [0.683012702, -0.183012702, -0.683012702, 0.183012702]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2675, indexSpread: 0, indexIntermediate: 0.4194, indexDistal: 0, middleProximal: 0.5575, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.8425, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.015, littleProximal: 1.2013, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.535}
       - effector: right_hand
-        position: [0.242, -0.125801, 0.02]
+        position: [0.276546, -0.125801, 0.02]
         orientation_wxyz: [0.183012702, -0.683012702, 0.183012702, -0.683012702]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.2913, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.615, middleProximal: 0.7963, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.05, ringProximal: 0.4856, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.07, littleSpread: 0, littleIntermediate: 0.0675, littleDistal: 0.2598}
   - id: 66
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [-0.242, -0.043301, 0.02]
-        orientation_wxyz: [0.683012702, 0.183012702, -0.683012702, -0.183012702]
+        position: [-0.280732, -0.041825, 0.017443]
+        orientation_wxyz: [0.620885153, 0.166365675, -0.739942112, -0.198266891]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5113, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.555, middleProximal: 0.985, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.23, ringProximal: 0.515, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.5269, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.242, -0.043301, 0.07]
+        position: [0.278, -0.043301, 0.07]
         orientation_wxyz: [0.183012702, 0.683012702, 0.183012702, 0.683012702]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4888, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.5713, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.8588, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.955, littleProximal: 1.2125, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.4925}
   - id: 67
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [-0.242, -0.05, 0.045]
+        position: [-0.278, -0.05, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4888, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.4875, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.5044, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.59, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.242, -0.05, 0.045]
+        position: [0.278, -0.05, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4888, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.4875, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.5044, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.59, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 68
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [-0.242, -0.043301, 0.07]
+        position: [-0.278, -0.043301, 0.07]
         orientation_wxyz: [0.683012702, -0.183012702, -0.683012702, 0.183012702]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4888, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.5713, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.8588, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.955, littleProximal: 1.2125, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.4925}
       - effector: right_hand
-        position: [0.242, -0.043301, 0.02]
-        orientation_wxyz: [0.183012702, -0.683012702, 0.183012702, -0.683012702]
+        position: [0.280732, -0.041825, 0.017443]
+        orientation_wxyz: [0.198266891, -0.739942112, 0.166365675, -0.620885153]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5113, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.555, middleProximal: 0.985, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.23, ringProximal: 0.515, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.5269, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 69
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [-0.242, 0.039199, 0.02]
+        position: [-0.276565, 0.039199, 0.02]
         orientation_wxyz: [0.683012702, 0.183012702, -0.683012702, -0.183012702]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.2913, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.615, middleProximal: 0.8213, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.085, ringProximal: 0.8588, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.0325, littleProximal: 0.895, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.59}
       - effector: right_hand
-        position: [0.242, 0.039199, 0.07]
+        position: [0.276546, 0.039199, 0.07]
         orientation_wxyz: [0.183012702, 0.683012702, 0.183012702, 0.683012702]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0563, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.955, middleProximal: 0.895, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1025, ringProximal: 0.8425, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.015, littleProximal: 1.2013, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.535}
   - id: 70
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [-0.242, 0.0325, 0.045]
+        position: [-0.275743, 0.0325, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.9588, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.07, middleProximal: 0.9788, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.105, ringProximal: 0.8919, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.0788, littleProximal: 0.7694, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.242, 0.0325, 0.045]
+        position: [0.275743, 0.0325, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.9588, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.07, middleProximal: 0.9788, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.105, ringProximal: 0.8919, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.0788, littleProximal: 0.7694, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 71
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [-0.242, 0.039199, 0.07]
+        position: [-0.276546, 0.039199, 0.07]
         orientation_wxyz: [0.683012702, -0.183012702, -0.683012702, 0.183012702]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0563, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.955, middleProximal: 0.895, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1025, ringProximal: 0.8425, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.015, littleProximal: 1.2013, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.535}
       - effector: right_hand
-        position: [0.242, 0.039199, 0.02]
+        position: [0.276565, 0.039199, 0.02]
         orientation_wxyz: [0.183012702, -0.683012702, 0.183012702, -0.683012702]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.2913, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.615, middleProximal: 0.8213, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.085, ringProximal: 0.8588, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.0325, littleProximal: 0.895, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.59}
   - id: 72
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [-0.242, -0.125801, 0.02]
+        position: [-0.276546, -0.125801, 0.02]
         orientation_wxyz: [0.683012702, 0.183012702, -0.683012702, -0.183012702]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.2913, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.615, middleProximal: 0.7963, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.05, ringProximal: 0.4856, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.07, littleSpread: 0, littleIntermediate: 0.0675, littleDistal: 0.2598}
       - effector: right_hand
-        position: [0.242, -0.043301, 0.07]
+        position: [0.278, -0.043301, 0.07]
         orientation_wxyz: [0.183012702, 0.683012702, 0.183012702, 0.683012702]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4888, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.5713, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.8588, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.955, littleProximal: 1.2125, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.4925}
   - id: 73
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [-0.242, -0.1325, 0.045]
+        position: [-0.275743, -0.1325, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4606, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.13, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.105, ringProximal: 0.3375, ringSpread: 0, ringIntermediate: 0.2737, ringDistal: 0, littleProximal: 0.5538, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.242, -0.05, 0.045]
+        position: [0.278, -0.05, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4888, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.4875, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.5044, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.59, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 74
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [-0.242, -0.125801, 0.07]
+        position: [-0.276546, -0.125801, 0.07]
         orientation_wxyz: [0.683012702, -0.183012702, -0.683012702, 0.183012702]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2675, indexSpread: 0, indexIntermediate: 0.4194, indexDistal: 0, middleProximal: 0.5575, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.8425, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.015, littleProximal: 1.2013, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.535}
       - effector: right_hand
-        position: [0.242, -0.043301, 0.02]
-        orientation_wxyz: [0.183012702, -0.683012702, 0.183012702, -0.683012702]
+        position: [0.280732, -0.041825, 0.017443]
+        orientation_wxyz: [0.198266891, -0.739942112, 0.166365675, -0.620885153]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5113, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.555, middleProximal: 0.985, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.23, ringProximal: 0.515, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.5269, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 75
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [-0.242, -0.043301, 0.02]
-        orientation_wxyz: [0.683012702, 0.183012702, -0.683012702, -0.183012702]
+        position: [-0.280732, -0.041825, 0.017443]
+        orientation_wxyz: [0.620885153, 0.166365675, -0.739942112, -0.198266891]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5113, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.555, middleProximal: 0.985, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.23, ringProximal: 0.515, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.5269, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.242, -0.125801, 0.07]
+        position: [0.276546, -0.125801, 0.07]
         orientation_wxyz: [0.183012702, 0.683012702, 0.183012702, 0.683012702]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2675, indexSpread: 0, indexIntermediate: 0.4194, indexDistal: 0, middleProximal: 0.5575, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.8425, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.015, littleProximal: 1.2013, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.535}
   - id: 76
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [-0.242, -0.05, 0.045]
+        position: [-0.278, -0.05, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4888, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.4875, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.5044, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.59, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.242, -0.1325, 0.045]
+        position: [0.275743, -0.1325, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4606, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.13, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.105, ringProximal: 0.3375, ringSpread: 0, ringIntermediate: 0.2737, ringDistal: 0, littleProximal: 0.5538, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 77
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [-0.242, -0.043301, 0.07]
+        position: [-0.278, -0.043301, 0.07]
         orientation_wxyz: [0.683012702, -0.183012702, -0.683012702, 0.183012702]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4888, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.5713, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.8588, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.955, littleProximal: 1.2125, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.4925}
       - effector: right_hand
-        position: [0.242, -0.125801, 0.02]
+        position: [0.276546, -0.125801, 0.02]
         orientation_wxyz: [0.183012702, -0.683012702, 0.183012702, -0.683012702]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.2913, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.615, middleProximal: 0.7963, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.05, ringProximal: 0.4856, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.07, littleSpread: 0, littleIntermediate: 0.0675, littleDistal: 0.2598}
   - id: 78
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [-0.242, -0.043301, 0.02]
-        orientation_wxyz: [0.683012702, 0.183012702, -0.683012702, -0.183012702]
+        position: [-0.280732, -0.041825, 0.017443]
+        orientation_wxyz: [0.620885153, 0.166365675, -0.739942112, -0.198266891]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5113, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.555, middleProximal: 0.985, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.23, ringProximal: 0.515, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.5269, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.242, 0.039199, 0.07]
+        position: [0.276546, 0.039199, 0.07]
         orientation_wxyz: [0.183012702, 0.683012702, 0.183012702, 0.683012702]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0563, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.955, middleProximal: 0.895, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1025, ringProximal: 0.8425, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.015, littleProximal: 1.2013, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.535}
   - id: 79
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [-0.242, -0.05, 0.045]
+        position: [-0.278, -0.05, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4888, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.4875, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.5044, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.59, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.242, 0.0325, 0.045]
+        position: [0.275743, 0.0325, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.9588, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.07, middleProximal: 0.9788, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.105, ringProximal: 0.8919, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.0788, littleProximal: 0.7694, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 80
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [-0.242, -0.043301, 0.07]
+        position: [-0.278, -0.043301, 0.07]
         orientation_wxyz: [0.683012702, -0.183012702, -0.683012702, 0.183012702]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4888, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.5713, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.8588, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.955, littleProximal: 1.2125, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.4925}
       - effector: right_hand
-        position: [0.242, 0.039199, 0.02]
+        position: [0.276565, 0.039199, 0.02]
         orientation_wxyz: [0.183012702, -0.683012702, 0.183012702, -0.683012702]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.2913, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.615, middleProximal: 0.8213, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.085, ringProximal: 0.8588, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.0325, littleProximal: 0.895, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.59}
   - id: 81
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [-0.242, 0.039199, 0.02]
+        position: [-0.276565, 0.039199, 0.02]
         orientation_wxyz: [0.683012702, 0.183012702, -0.683012702, -0.183012702]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.2913, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.615, middleProximal: 0.8213, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.085, ringProximal: 0.8588, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.0325, littleProximal: 0.895, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.59}
       - effector: right_hand
-        position: [0.242, -0.043301, 0.07]
+        position: [0.278, -0.043301, 0.07]
         orientation_wxyz: [0.183012702, 0.683012702, 0.183012702, 0.683012702]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4888, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.5713, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.8588, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.955, littleProximal: 1.2125, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.4925}
   - id: 82
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [-0.242, 0.0325, 0.045]
+        position: [-0.275743, 0.0325, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.9588, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.07, middleProximal: 0.9788, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.105, ringProximal: 0.8919, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.0788, littleProximal: 0.7694, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.242, -0.05, 0.045]
+        position: [0.278, -0.05, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4888, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.4875, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.5044, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.59, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 83
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [-0.242, 0.039199, 0.07]
+        position: [-0.276546, 0.039199, 0.07]
         orientation_wxyz: [0.683012702, -0.183012702, -0.683012702, 0.183012702]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0563, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.955, middleProximal: 0.895, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1025, ringProximal: 0.8425, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.015, littleProximal: 1.2013, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.535}
       - effector: right_hand
-        position: [0.242, -0.043301, 0.02]
-        orientation_wxyz: [0.183012702, -0.683012702, 0.183012702, -0.683012702]
+        position: [0.280732, -0.041825, 0.017443]
+        orientation_wxyz: [0.198266891, -0.739942112, 0.166365675, -0.620885153]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5113, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.555, middleProximal: 0.985, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.23, ringProximal: 0.515, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.5269, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 84
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.167051, 0.167, 0.02]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [-0.165429, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.167051, -0.167, 0.07]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [-0.168673, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
         position: [0.255, -0.02, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1875}
   - id: 85
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.167051, 0.167, 0.02]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [-0.165429, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.167051, -0.167, 0.07]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [-0.168673, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
         position: [0.255, -0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 86
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.167051, 0.167, 0.02]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [-0.165429, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.167051, -0.167, 0.07]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [-0.168673, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 87
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.167051, 0.167, 0.02]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [-0.165429, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.167051, -0.167, 0.07]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [-0.168673, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        posture: closed_0.23rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1213}
   - id: 88
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.167051, 0.167, 0.02]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [-0.165429, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.167051, -0.167, 0.07]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [-0.168673, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0.02, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 89
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.167051, 0.167, 0.02]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [-0.165429, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.167051, -0.167, 0.07]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [-0.168673, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 90
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.167051, 0.167, 0.02]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [-0.165429, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.167051, -0.167, 0.07]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [-0.168673, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, -0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1875, finger3_joint: 0.1213}
   - id: 91
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.167051, 0.167, 0.02]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [-0.165429, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.167051, -0.167, 0.07]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [-0.168673, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, -0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 92
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.167051, 0.167, 0.02]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [-0.165429, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.167051, -0.167, 0.07]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [-0.168673, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 93
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.167051, 0.167, 0.02]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [-0.165429, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.167051, -0.167, 0.07]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [-0.168673, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1875, finger3_joint: 0.1213}
   - id: 94
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.167051, 0.167, 0.02]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [-0.165429, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.167051, -0.167, 0.07]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [-0.168673, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 95
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.167051, 0.167, 0.02]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [-0.165429, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.167051, -0.167, 0.07]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [-0.168673, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 96
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.17375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.165429, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.17375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.168673, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [0.255, -0.02, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, 0, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.23rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1213}
   - id: 97
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.17375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.165429, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.17375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.168673, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [0.255, -0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, 0, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 98
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.17375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.165429, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.17375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.168673, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, 0, 0.045]
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 99
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.17375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.165429, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.17375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.168673, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, 0.02, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1875}
   - id: 100
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.17375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.165429, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.17375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.168673, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0.02, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 101
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.17375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.165429, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.17375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.168673, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 102
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.17375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.17375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.17375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.17375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, -0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, -0.02, 0.045]
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1875}
   - id: 103
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.17375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.17375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.17375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.17375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, -0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 104
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.17375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.17375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.17375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.17375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 105
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.17375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.17375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.17375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.17375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        posture: closed_0.23rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1213}
   - id: 106
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.17375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.17375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.17375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.17375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 107
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.17375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.17375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.17375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.17375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 108
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.167051, 0.167, 0.07]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.17375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.167051, -0.167, 0.02]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.17375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, -0.02, 0.045]
+        position: [0.255, 0.02, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1875, finger3_joint: 0.1213}
   - id: 109
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.167051, 0.167, 0.07]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.17375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.167051, -0.167, 0.02]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.17375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, -0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 110
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.167051, 0.167, 0.07]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.17375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.167051, -0.167, 0.02]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.17375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 111
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.167051, 0.167, 0.07]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.17375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.167051, -0.167, 0.02]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.17375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1875, finger3_joint: 0.1213}
   - id: 112
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.167051, 0.167, 0.07]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.17375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.167051, -0.167, 0.02]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.17375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0.02, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 113
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.167051, 0.167, 0.07]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.17375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.167051, -0.167, 0.02]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.17375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 114
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.167051, 0.167, 0.07]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.17375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.167051, -0.167, 0.02]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.17375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, -0.02, 0.045]
+        position: [-0.255, 0, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        posture: closed_0.23rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1213}
   - id: 115
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.167051, 0.167, 0.07]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.17375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.167051, -0.167, 0.02]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.17375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, -0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, 0, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 116
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.167051, 0.167, 0.07]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.17375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.167051, -0.167, 0.02]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.17375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 117
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.167051, 0.167, 0.07]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.17375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.167051, -0.167, 0.02]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.17375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, 0.02, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1875}
   - id: 118
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.167051, 0.167, 0.07]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.17375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.167051, -0.167, 0.02]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.17375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 119
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.167051, 0.167, 0.07]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.17375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.167051, -0.167, 0.02]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.17375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 120
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.043301, 0.167, 0.02]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [-0.168673, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [-0.043301, -0.167, 0.07]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [-0.165429, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, -0.02, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1875}
   - id: 121
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.043301, 0.167, 0.02]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [-0.168673, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [-0.043301, -0.167, 0.07]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [-0.165429, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, -0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 122
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.043301, 0.167, 0.02]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [-0.168673, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [-0.043301, -0.167, 0.07]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [-0.165429, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 123
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.043301, 0.167, 0.02]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [-0.168673, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [-0.043301, -0.167, 0.07]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [-0.165429, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        posture: closed_0.23rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1213}
   - id: 124
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.043301, 0.167, 0.02]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [-0.168673, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [-0.043301, -0.167, 0.07]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [-0.165429, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0.02, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 125
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.043301, 0.167, 0.02]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [-0.168673, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [-0.043301, -0.167, 0.07]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [-0.165429, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 126
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.043301, 0.167, 0.02]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [-0.168673, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [-0.043301, -0.167, 0.07]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [-0.165429, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, -0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1875, finger3_joint: 0.1213}
   - id: 127
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.043301, 0.167, 0.02]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [-0.168673, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [-0.043301, -0.167, 0.07]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [-0.165429, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, -0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 128
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.043301, 0.167, 0.02]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [-0.168673, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [-0.043301, -0.167, 0.07]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [-0.165429, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 129
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.043301, 0.167, 0.02]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [-0.168673, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [-0.043301, -0.167, 0.07]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [-0.165429, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1875, finger3_joint: 0.1213}
   - id: 130
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.043301, 0.167, 0.02]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [-0.168673, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [-0.043301, -0.167, 0.07]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [-0.165429, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 131
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.043301, 0.167, 0.02]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [-0.168673, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [-0.043301, -0.167, 0.07]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [-0.165429, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 132
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.05, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.168673, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [-0.05, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.165429, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, -0.02, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, 0, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.23rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1213}
   - id: 133
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.05, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.168673, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [-0.05, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.165429, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, -0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, 0, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 134
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.05, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.168673, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [-0.05, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.165429, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, 0, 0.045]
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 135
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.05, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.168673, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [-0.05, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.165429, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, 0.02, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1875}
   - id: 136
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.05, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.168673, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [-0.05, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.165429, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0.02, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 137
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.05, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.168673, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [-0.05, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.165429, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 138
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.05, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.041679, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.05, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.044923, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, -0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, -0.02, 0.045]
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1875}
   - id: 139
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.05, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.041679, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.05, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.044923, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, -0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 140
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.05, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.041679, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.05, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.044923, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 141
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.05, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.041679, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.05, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.044923, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        posture: closed_0.23rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1213}
   - id: 142
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.05, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.041679, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.05, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.044923, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 143
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.05, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.041679, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.05, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.044923, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 144
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.043301, 0.167, 0.07]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.041679, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.043301, -0.167, 0.02]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.044923, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [0.255, -0.02, 0.045]
+        position: [0.255, 0.02, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1875, finger3_joint: 0.1213}
   - id: 145
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.043301, 0.167, 0.07]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.041679, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.043301, -0.167, 0.02]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.044923, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [0.255, -0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 146
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.043301, 0.167, 0.07]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.041679, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.043301, -0.167, 0.02]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.044923, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 147
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.043301, 0.167, 0.07]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.041679, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.043301, -0.167, 0.02]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.044923, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1875, finger3_joint: 0.1213}
   - id: 148
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.043301, 0.167, 0.07]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.041679, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.043301, -0.167, 0.02]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.044923, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0.02, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 149
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.043301, 0.167, 0.07]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.041679, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.043301, -0.167, 0.02]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.044923, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 150
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.043301, 0.167, 0.07]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.041679, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.043301, -0.167, 0.02]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.044923, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, -0.02, 0.045]
+        position: [-0.255, 0, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        posture: closed_0.23rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1213}
   - id: 151
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.043301, 0.167, 0.07]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.041679, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.043301, -0.167, 0.02]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.044923, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, -0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, 0, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 152
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.043301, 0.167, 0.07]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.041679, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.043301, -0.167, 0.02]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.044923, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 153
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.043301, 0.167, 0.07]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.041679, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.043301, -0.167, 0.02]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.044923, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, 0.02, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1875}
   - id: 154
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.043301, 0.167, 0.07]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.041679, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.043301, -0.167, 0.02]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.044923, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 155
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.043301, 0.167, 0.07]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.041679, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.043301, -0.167, 0.02]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.044923, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 156
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.080449, 0.167, 0.02]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [-0.05, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.080449, -0.167, 0.07]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [-0.05, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, -0.02, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1875}
   - id: 157
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.080449, 0.167, 0.02]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [-0.05, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.080449, -0.167, 0.07]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [-0.05, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, -0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 158
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.080449, 0.167, 0.02]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [-0.05, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.080449, -0.167, 0.07]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [-0.05, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 159
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.080449, 0.167, 0.02]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [-0.05, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.080449, -0.167, 0.07]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [-0.05, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        posture: closed_0.23rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1213}
   - id: 160
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.080449, 0.167, 0.02]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [-0.05, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.080449, -0.167, 0.07]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [-0.05, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0.02, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 161
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.080449, 0.167, 0.02]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [-0.05, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.080449, -0.167, 0.07]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [-0.05, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 162
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.080449, 0.167, 0.02]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [-0.05, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.080449, -0.167, 0.07]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [-0.05, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, -0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1875, finger3_joint: 0.1213}
   - id: 163
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.080449, 0.167, 0.02]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [-0.05, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.080449, -0.167, 0.07]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [-0.05, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, -0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 164
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.080449, 0.167, 0.02]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [-0.05, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.080449, -0.167, 0.07]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [-0.05, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 165
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.080449, 0.167, 0.02]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [-0.05, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.080449, -0.167, 0.07]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [-0.05, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1875, finger3_joint: 0.1213}
   - id: 166
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.080449, 0.167, 0.02]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [-0.05, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.080449, -0.167, 0.07]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [-0.05, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 167
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.080449, 0.167, 0.02]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [-0.05, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.080449, -0.167, 0.07]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [-0.05, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 168
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.07375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.05, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.07375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.05, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, -0.02, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, 0, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.23rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1213}
   - id: 169
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.07375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.05, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.07375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.05, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, -0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, 0, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 170
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.07375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.05, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.07375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.05, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, 0, 0.045]
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 171
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.07375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.05, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.07375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.05, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, 0.02, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1875}
   - id: 172
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.07375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.05, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.07375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.05, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0.02, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 173
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.07375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.05, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.07375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.05, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 174
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.07375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.044923, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.07375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.041679, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, -0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, -0.02, 0.045]
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1875}
   - id: 175
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.07375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.044923, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.07375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.041679, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, -0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 176
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.07375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.044923, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.07375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.041679, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 177
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.07375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.044923, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.07375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.041679, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        posture: closed_0.23rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1213}
   - id: 178
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.07375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.044923, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.07375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.041679, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 179
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.07375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.044923, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.07375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.041679, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 180
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.080449, 0.167, 0.07]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.044923, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.080449, -0.167, 0.02]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.041679, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, -0.02, 0.045]
+        position: [0.255, 0.02, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1875, finger3_joint: 0.1213}
   - id: 181
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.080449, 0.167, 0.07]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.044923, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.080449, -0.167, 0.02]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.041679, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, -0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 182
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.080449, 0.167, 0.07]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.044923, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.080449, -0.167, 0.02]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.041679, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 183
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.080449, 0.167, 0.07]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.044923, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.080449, -0.167, 0.02]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.041679, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1875, finger3_joint: 0.1213}
   - id: 184
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.080449, 0.167, 0.07]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.044923, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.080449, -0.167, 0.02]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.041679, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0.02, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 185
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.080449, 0.167, 0.07]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.044923, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.080449, -0.167, 0.02]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.041679, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 186
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.080449, 0.167, 0.07]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.044923, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.080449, -0.167, 0.02]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.041679, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, -0.02, 0.045]
+        position: [-0.255, 0, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        posture: closed_0.23rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1213}
   - id: 187
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.080449, 0.167, 0.07]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.044923, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.080449, -0.167, 0.02]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.041679, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, -0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, 0, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 188
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.080449, 0.167, 0.07]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.044923, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.080449, -0.167, 0.02]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.041679, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 189
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.080449, 0.167, 0.07]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.044923, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.080449, -0.167, 0.02]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.041679, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, 0.02, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1875}
   - id: 190
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.080449, 0.167, 0.07]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.044923, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.080449, -0.167, 0.02]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.041679, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 191
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.080449, 0.167, 0.07]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.044923, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.080449, -0.167, 0.02]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.041679, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 192
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.080449, -0.167, 0.02]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [0.082071, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.080449, 0.167, 0.07]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [0.078827, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
         position: [0.255, -0.02, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1875}
   - id: 193
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.080449, -0.167, 0.02]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [0.082071, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.080449, 0.167, 0.07]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [0.078827, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
         position: [0.255, -0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 194
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.080449, -0.167, 0.02]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [0.082071, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.080449, 0.167, 0.07]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [0.078827, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 195
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.080449, -0.167, 0.02]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [0.082071, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.080449, 0.167, 0.07]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [0.078827, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        posture: closed_0.23rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1213}
   - id: 196
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.080449, -0.167, 0.02]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [0.082071, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.080449, 0.167, 0.07]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [0.078827, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0.02, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 197
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.080449, -0.167, 0.02]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [0.082071, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.080449, 0.167, 0.07]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [0.078827, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 198
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.080449, -0.167, 0.02]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [0.082071, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.080449, 0.167, 0.07]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [0.078827, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, -0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1875, finger3_joint: 0.1213}
   - id: 199
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.080449, -0.167, 0.02]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [0.082071, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.080449, 0.167, 0.07]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [0.078827, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, -0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 200
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.080449, -0.167, 0.02]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [0.082071, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.080449, 0.167, 0.07]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [0.078827, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 201
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.080449, -0.167, 0.02]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [0.082071, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.080449, 0.167, 0.07]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [0.078827, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1875, finger3_joint: 0.1213}
   - id: 202
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.080449, -0.167, 0.02]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [0.082071, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.080449, 0.167, 0.07]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [0.078827, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 203
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.080449, -0.167, 0.02]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [0.082071, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.080449, 0.167, 0.07]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [0.078827, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 204
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.07375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [0.082071, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.07375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [0.078827, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [0.255, -0.02, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, 0, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.23rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1213}
   - id: 205
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.07375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [0.082071, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.07375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [0.078827, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [0.255, -0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, 0, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 206
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.07375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [0.082071, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.07375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [0.078827, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, 0, 0.045]
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 207
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.07375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [0.082071, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.07375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [0.078827, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, 0.02, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1875}
   - id: 208
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.07375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [0.082071, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.07375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [0.078827, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0.02, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 209
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.07375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [0.082071, 0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.07375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [0.078827, -0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 210
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.07375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [0.07375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.07375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [0.07375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, -0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, -0.02, 0.045]
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1875}
   - id: 211
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.07375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [0.07375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.07375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [0.07375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, -0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 212
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.07375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [0.07375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.07375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [0.07375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 213
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.07375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [0.07375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.07375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [0.07375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        posture: closed_0.23rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1213}
   - id: 214
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.07375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [0.07375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.07375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [0.07375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 215
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.07375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [0.07375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.07375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [0.07375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 216
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.080449, -0.167, 0.07]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [0.07375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.080449, 0.167, 0.02]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [0.07375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, -0.02, 0.045]
+        position: [0.255, 0.02, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1875, finger3_joint: 0.1213}
   - id: 217
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.080449, -0.167, 0.07]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [0.07375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.080449, 0.167, 0.02]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [0.07375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, -0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 218
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.080449, -0.167, 0.07]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [0.07375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.080449, 0.167, 0.02]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [0.07375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 219
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.080449, -0.167, 0.07]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [0.07375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.080449, 0.167, 0.02]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [0.07375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1875, finger3_joint: 0.1213}
   - id: 220
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.080449, -0.167, 0.07]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [0.07375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.080449, 0.167, 0.02]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [0.07375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0.02, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 221
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.080449, -0.167, 0.07]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [0.07375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.080449, 0.167, 0.02]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [0.07375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 222
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.080449, -0.167, 0.07]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [0.07375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.080449, 0.167, 0.02]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [0.07375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, -0.02, 0.045]
+        position: [-0.255, 0, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        posture: closed_0.23rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1213}
   - id: 223
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.080449, -0.167, 0.07]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [0.07375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.080449, 0.167, 0.02]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [0.07375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, -0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, 0, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 224
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.080449, -0.167, 0.07]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [0.07375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.080449, 0.167, 0.02]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [0.07375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 225
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.080449, -0.167, 0.07]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [0.07375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.080449, 0.167, 0.02]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [0.07375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, 0.02, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1875}
   - id: 226
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.080449, -0.167, 0.07]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [0.07375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.080449, 0.167, 0.02]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [0.07375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 227
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.080449, -0.167, 0.07]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [0.07375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.080449, 0.167, 0.02]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [0.07375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 228
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.043301, -0.167, 0.02]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [0.078827, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.043301, 0.167, 0.07]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [0.082071, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, -0.02, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1875}
   - id: 229
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.043301, -0.167, 0.02]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [0.078827, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.043301, 0.167, 0.07]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [0.082071, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, -0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 230
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.043301, -0.167, 0.02]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [0.078827, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.043301, 0.167, 0.07]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [0.082071, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 231
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.043301, -0.167, 0.02]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [0.078827, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.043301, 0.167, 0.07]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [0.082071, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        posture: closed_0.23rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1213}
   - id: 232
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.043301, -0.167, 0.02]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [0.078827, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.043301, 0.167, 0.07]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [0.082071, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0.02, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 233
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.043301, -0.167, 0.02]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [0.078827, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.043301, 0.167, 0.07]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [0.082071, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 234
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.043301, -0.167, 0.02]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [0.078827, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.043301, 0.167, 0.07]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [0.082071, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, -0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1875, finger3_joint: 0.1213}
   - id: 235
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.043301, -0.167, 0.02]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [0.078827, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.043301, 0.167, 0.07]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [0.082071, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, -0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 236
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.043301, -0.167, 0.02]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [0.078827, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.043301, 0.167, 0.07]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [0.082071, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 237
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.043301, -0.167, 0.02]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [0.078827, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.043301, 0.167, 0.07]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [0.082071, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1875, finger3_joint: 0.1213}
   - id: 238
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.043301, -0.167, 0.02]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [0.078827, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.043301, 0.167, 0.07]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [0.082071, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 239
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.043301, -0.167, 0.02]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [0.078827, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.043301, 0.167, 0.07]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [0.082071, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 240
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.05, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [0.078827, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.05, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [0.082071, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, -0.02, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, 0, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.23rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1213}
   - id: 241
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.05, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [0.078827, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.05, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [0.082071, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, -0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, 0, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 242
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.05, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [0.078827, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.05, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [0.082071, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, 0, 0.045]
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 243
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.05, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [0.078827, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.05, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [0.082071, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, 0.02, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1875}
   - id: 244
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.05, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [0.078827, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.05, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [0.082071, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0.02, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 245
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.05, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [0.078827, 0.172663, 0.067191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.05, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [0.082071, -0.172663, 0.017191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 246
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.05, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.082071, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.05, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.078827, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, -0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, -0.02, 0.045]
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1875}
   - id: 247
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.05, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.082071, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.05, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.078827, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, -0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 248
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.05, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.082071, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.05, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.078827, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 249
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.05, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.082071, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.05, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.078827, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        posture: closed_0.23rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1213}
   - id: 250
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.05, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.082071, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.05, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.078827, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 251
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.05, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.082071, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.05, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.078827, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 252
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.043301, -0.167, 0.07]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.082071, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.043301, 0.167, 0.02]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.078827, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [0.255, -0.02, 0.045]
+        position: [0.255, 0.02, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1875, finger3_joint: 0.1213}
   - id: 253
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.043301, -0.167, 0.07]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.082071, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.043301, 0.167, 0.02]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.078827, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [0.255, -0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 254
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.043301, -0.167, 0.07]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.082071, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.043301, 0.167, 0.02]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.078827, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 255
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.043301, -0.167, 0.07]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.082071, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.043301, 0.167, 0.02]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.078827, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1875, finger3_joint: 0.1213}
   - id: 256
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.043301, -0.167, 0.07]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.082071, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.043301, 0.167, 0.02]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.078827, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0.02, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 257
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.043301, -0.167, 0.07]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.082071, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.043301, 0.167, 0.02]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.078827, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 258
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.043301, -0.167, 0.07]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.082071, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.043301, 0.167, 0.02]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.078827, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, -0.02, 0.045]
+        position: [-0.255, 0, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        posture: closed_0.23rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1213}
   - id: 259
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.043301, -0.167, 0.07]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.082071, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.043301, 0.167, 0.02]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.078827, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, -0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, 0, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 260
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.043301, -0.167, 0.07]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.082071, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.043301, 0.167, 0.02]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.078827, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 261
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.043301, -0.167, 0.07]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.082071, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.043301, 0.167, 0.02]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.078827, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, 0.02, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1875}
   - id: 262
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.043301, -0.167, 0.07]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.082071, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.043301, 0.167, 0.02]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.078827, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 263
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.043301, -0.167, 0.07]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.082071, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.043301, 0.167, 0.02]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.078827, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 264
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.167051, -0.167, 0.02]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [-0.07375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.167051, 0.167, 0.07]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [-0.07375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, -0.02, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1875}
   - id: 265
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.167051, -0.167, 0.02]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [-0.07375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.167051, 0.167, 0.07]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [-0.07375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, -0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 266
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.167051, -0.167, 0.02]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [-0.07375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.167051, 0.167, 0.07]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [-0.07375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 267
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.167051, -0.167, 0.02]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [-0.07375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.167051, 0.167, 0.07]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [-0.07375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        posture: closed_0.23rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1213}
   - id: 268
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.167051, -0.167, 0.02]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [-0.07375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.167051, 0.167, 0.07]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [-0.07375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0.02, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 269
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.167051, -0.167, 0.02]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [-0.07375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.167051, 0.167, 0.07]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [-0.07375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 270
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.167051, -0.167, 0.02]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [-0.07375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.167051, 0.167, 0.07]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [-0.07375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, -0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1875, finger3_joint: 0.1213}
   - id: 271
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.167051, -0.167, 0.02]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [-0.07375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.167051, 0.167, 0.07]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [-0.07375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, -0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 272
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.167051, -0.167, 0.02]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [-0.07375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.167051, 0.167, 0.07]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [-0.07375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 273
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.167051, -0.167, 0.02]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [-0.07375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.167051, 0.167, 0.07]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [-0.07375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1875, finger3_joint: 0.1213}
   - id: 274
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.167051, -0.167, 0.02]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [-0.07375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.167051, 0.167, 0.07]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [-0.07375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 275
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.167051, -0.167, 0.02]
-        orientation_wxyz: [0.612372436, 0.612372436, -0.353553391, 0.353553391]
+        position: [-0.07375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.167051, 0.167, 0.07]
-        orientation_wxyz: [0.353553391, -0.353553391, -0.612372436, -0.612372436]
+        position: [-0.07375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 276
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.17375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.07375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.17375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.07375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, -0.02, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, 0, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.23rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1213}
   - id: 277
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.17375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.07375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.17375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.07375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, -0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, 0, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 278
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.17375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.07375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.17375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.07375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, 0, 0.045]
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 279
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.17375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.07375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.17375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.07375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, 0.02, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1875}
   - id: 280
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.17375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.07375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.17375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.07375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0.02, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 281
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.17375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.07375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.17375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.07375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 282
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.17375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.078827, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.17375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.082071, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, -0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, -0.02, 0.045]
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1875}
   - id: 283
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.17375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.078827, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.17375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.082071, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, -0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 284
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.17375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.078827, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.17375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.082071, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 285
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.17375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.078827, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.17375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.082071, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        posture: closed_0.23rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1213}
   - id: 286
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.17375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.078827, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.17375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.082071, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 287
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.17375, -0.167, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        position: [-0.078827, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.17375, 0.167, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        position: [-0.082071, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 288
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.167051, -0.167, 0.07]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.078827, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.167051, 0.167, 0.02]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.082071, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, -0.02, 0.045]
+        position: [0.255, 0.02, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1875, finger3_joint: 0.1213}
   - id: 289
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.167051, -0.167, 0.07]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.078827, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.167051, 0.167, 0.02]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.082071, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, -0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 290
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.167051, -0.167, 0.07]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.078827, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.167051, 0.167, 0.02]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.082071, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 291
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.167051, -0.167, 0.07]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.078827, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.167051, 0.167, 0.02]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.082071, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1875, finger3_joint: 0.1213}
   - id: 292
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.167051, -0.167, 0.07]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.078827, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.167051, 0.167, 0.02]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.082071, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0.02, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 293
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.167051, -0.167, 0.07]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.078827, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.167051, 0.167, 0.02]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.082071, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 294
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.167051, -0.167, 0.07]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.078827, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.167051, 0.167, 0.02]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.082071, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, -0.02, 0.045]
+        position: [-0.255, 0, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        posture: closed_0.23rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1213}
   - id: 295
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.167051, -0.167, 0.07]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.078827, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.167051, 0.167, 0.02]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.082071, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, -0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, 0, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 296
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.167051, -0.167, 0.07]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.078827, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.167051, 0.167, 0.02]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.082071, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 297
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.167051, -0.167, 0.07]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.078827, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.167051, 0.167, 0.02]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.082071, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
-        position: [-0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        position: [-0.255, 0.02, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1875}
   - id: 298
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.167051, -0.167, 0.07]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.078827, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.167051, 0.167, 0.02]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.082071, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 299
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.167051, -0.167, 0.07]
-        orientation_wxyz: [0.353553391, 0.353553391, -0.612372436, 0.612372436]
+        position: [-0.078827, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
       - effector: right_hand
-        position: [0.167051, 0.167, 0.02]
-        orientation_wxyz: [0.612372436, -0.612372436, -0.353553391, -0.353553391]
+        position: [-0.082071, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: 0.15, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.12, indexDistal: 0.06, middleProximal: 0.1, middleSpread: 0, middleIntermediate: 0.12, middleDistal: 0.06, ringProximal: 0.1, ringSpread: 0, ringIntermediate: 0.12, ringDistal: 0.06, littleProximal: 0.1, littleSpread: 0, littleIntermediate: 0.12, littleDistal: 0.06}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_6mm
-        fingers: {finger1_joint: 0.4261, finger2_joint: 0.4261, finger3_joint: 0.4261}
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
+  - id: 300
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.041679, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.044923, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, -0.02, 0.045]
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1875}
+  - id: 301
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.041679, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.044923, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
+  - id: 302
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.041679, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.044923, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 303
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.041679, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.044923, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        posture: closed_0.23rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1213}
+  - id: 304
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.041679, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.044923, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 305
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.041679, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.044923, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 306
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.041679, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.044923, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1875, finger3_joint: 0.1213}
+  - id: 307
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.041679, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.044923, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 308
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.041679, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.044923, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
+  - id: 309
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.041679, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.044923, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1875, finger3_joint: 0.1213}
+  - id: 310
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.041679, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.044923, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
+  - id: 311
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.041679, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.044923, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 312
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.041679, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.044923, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, 0, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.23rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1213}
+  - id: 313
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.041679, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.044923, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, 0, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 314
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.041679, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.044923, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, 0, 0.045]
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 315
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.041679, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.044923, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, 0.02, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1875}
+  - id: 316
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.041679, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.044923, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 317
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.041679, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.044923, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
+  - id: 318
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.05, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.05, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, -0.02, 0.045]
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1875}
+  - id: 319
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.05, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.05, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
+  - id: 320
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.05, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.05, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 321
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.05, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.05, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        posture: closed_0.23rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1213}
+  - id: 322
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.05, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.05, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 323
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.05, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.05, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 324
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.05, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.05, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1875, finger3_joint: 0.1213}
+  - id: 325
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.05, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.05, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 326
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.05, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.05, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
+  - id: 327
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.05, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.05, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1875, finger3_joint: 0.1213}
+  - id: 328
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.05, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.05, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
+  - id: 329
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.05, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.05, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 330
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.05, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.05, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, 0, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.23rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1213}
+  - id: 331
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.05, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.05, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, 0, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 332
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.05, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.05, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, 0, 0.045]
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 333
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.05, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.05, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, 0.02, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1875}
+  - id: 334
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.05, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.05, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 335
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.05, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.05, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
+  - id: 336
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.044923, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: right_hand
+        position: [0.041679, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, -0.02, 0.045]
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1875}
+  - id: 337
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.044923, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: right_hand
+        position: [0.041679, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
+  - id: 338
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.044923, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: right_hand
+        position: [0.041679, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 339
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.044923, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: right_hand
+        position: [0.041679, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        posture: closed_0.23rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1213}
+  - id: 340
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.044923, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: right_hand
+        position: [0.041679, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 341
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.044923, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: right_hand
+        position: [0.041679, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 342
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.044923, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: right_hand
+        position: [0.041679, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1875, finger3_joint: 0.1213}
+  - id: 343
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.044923, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: right_hand
+        position: [0.041679, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 344
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.044923, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: right_hand
+        position: [0.041679, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
+  - id: 345
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.044923, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: right_hand
+        position: [0.041679, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1875, finger3_joint: 0.1213}
+  - id: 346
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.044923, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: right_hand
+        position: [0.041679, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
+  - id: 347
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.044923, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: right_hand
+        position: [0.041679, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 348
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.044923, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: right_hand
+        position: [0.041679, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, 0, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.23rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1213}
+  - id: 349
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.044923, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: right_hand
+        position: [0.041679, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, 0, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 350
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.044923, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: right_hand
+        position: [0.041679, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, 0, 0.045]
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 351
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.044923, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: right_hand
+        position: [0.041679, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, 0.02, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1875}
+  - id: 352
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.044923, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: right_hand
+        position: [0.041679, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 353
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.044923, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: right_hand
+        position: [0.041679, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
+  - id: 354
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.165429, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.168673, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, -0.02, 0.045]
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1875}
+  - id: 355
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.165429, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.168673, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
+  - id: 356
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.165429, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.168673, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 357
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.165429, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.168673, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        posture: closed_0.23rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1213}
+  - id: 358
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.165429, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.168673, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 359
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.165429, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.168673, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 360
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.165429, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.168673, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1875, finger3_joint: 0.1213}
+  - id: 361
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.165429, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.168673, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 362
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.165429, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.168673, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
+  - id: 363
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.165429, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.168673, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1875, finger3_joint: 0.1213}
+  - id: 364
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.165429, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.168673, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
+  - id: 365
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.165429, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.168673, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 366
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.165429, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.168673, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, 0, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.23rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1213}
+  - id: 367
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.165429, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.168673, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, 0, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 368
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.165429, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.168673, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, 0, 0.045]
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 369
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.165429, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.168673, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, 0.02, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1875}
+  - id: 370
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.165429, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.168673, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 371
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.165429, -0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.168673, 0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
+  - id: 372
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.17375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.17375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, -0.02, 0.045]
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1875}
+  - id: 373
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.17375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.17375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
+  - id: 374
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.17375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.17375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 375
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.17375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.17375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        posture: closed_0.23rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1213}
+  - id: 376
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.17375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.17375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 377
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.17375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.17375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 378
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.17375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.17375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1875, finger3_joint: 0.1213}
+  - id: 379
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.17375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.17375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 380
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.17375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.17375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
+  - id: 381
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.17375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.17375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1875, finger3_joint: 0.1213}
+  - id: 382
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.17375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.17375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
+  - id: 383
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.17375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.17375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 384
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.17375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.17375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, 0, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.23rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1213}
+  - id: 385
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.17375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.17375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, 0, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 386
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.17375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.17375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, 0, 0.045]
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 387
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.17375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.17375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, 0.02, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1875}
+  - id: 388
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.17375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.17375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 389
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.17375, -0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.17375, 0.172663, 0.041756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
+  - id: 390
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.168673, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: right_hand
+        position: [0.165429, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, -0.02, 0.045]
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1875}
+  - id: 391
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.168673, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: right_hand
+        position: [0.165429, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
+  - id: 392
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.168673, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: right_hand
+        position: [0.165429, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 393
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.168673, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: right_hand
+        position: [0.165429, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        posture: closed_0.23rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1213}
+  - id: 394
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.168673, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: right_hand
+        position: [0.165429, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 395
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.168673, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: right_hand
+        position: [0.165429, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 396
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.168673, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: right_hand
+        position: [0.165429, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1875, finger3_joint: 0.1213}
+  - id: 397
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.168673, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: right_hand
+        position: [0.165429, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 398
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.168673, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: right_hand
+        position: [0.165429, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
+  - id: 399
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.168673, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: right_hand
+        position: [0.165429, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1875, finger3_joint: 0.1213}
+  - id: 400
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.168673, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: right_hand
+        position: [0.165429, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
+  - id: 401
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.168673, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: right_hand
+        position: [0.165429, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 402
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.168673, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: right_hand
+        position: [0.165429, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, 0, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.23rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1213}
+  - id: 403
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.168673, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: right_hand
+        position: [0.165429, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, 0, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 404
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.168673, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: right_hand
+        position: [0.165429, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, 0, 0.045]
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 405
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.168673, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: right_hand
+        position: [0.165429, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, 0.02, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1875}
+  - id: 406
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.168673, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: right_hand
+        position: [0.165429, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 407
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [0.168673, -0.172663, 0.067191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+      - effector: right_hand
+        position: [0.165429, 0.172663, 0.017191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}

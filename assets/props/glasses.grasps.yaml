@@ -4,7 +4,7 @@ asset: glasses.glb
 frame: object frame, Z up, X forward, origin at the bottom centre of the bounding box, metres
 poses: object_from_effector; left_hand/right_hand = that hand bone's frame (../human/human.rig.yaml), gripper = link 'tool' of ../robots/arm6/arm6.urdf
 rule: "pinches on the temples (7 stations x 5 approach directions 30 deg apart, centred on 'from above') and on the upper rims (6 stations per rim x from above/front/behind); left-hand grasps, each mirrored for the right hand"
-counts: {total: 212, one_arm: 212, two_arm: 0, three_arm: 0}
+counts: {total: 174, one_arm: 174, two_arm: 0, three_arm: 0}
 grasps:
   - id: 0
     class: one_arm
@@ -14,7 +14,7 @@ grasps:
         position: [0.057868, 0.150758, 0.148955]
         orientation_wxyz: [0.261637537, -0.343502008, -0.124791335, 0.893296867]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1988, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 1
     class: one_arm
     family: temple_pinch
@@ -23,7 +23,7 @@ grasps:
         position: [0.069041, 0.196277, 0.090165]
         orientation_wxyz: [0.174079759, -0.34244844, 0.120140272, 0.915418822]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 2
     class: one_arm
     family: temple_pinch
@@ -32,7 +32,7 @@ grasps:
         position: [0.07171, 0.207149, 0.015817]
         orientation_wxyz: [0.074658732, -0.318057576, 0.356884517, 0.875156496]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1913, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2075, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 3
     class: one_arm
     family: temple_pinch
@@ -41,7 +41,7 @@ grasps:
         position: [0.06516, 0.180462, -0.054169]
         orientation_wxyz: [0.029850163, 0.271991615, -0.569307673, -0.775253702]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1988, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 4
     class: one_arm
     family: temple_pinch
@@ -50,7 +50,7 @@ grasps:
         position: [0.051145, 0.123367, -0.101039]
         orientation_wxyz: [0.132324819, 0.207389874, -0.742933452, -0.622518649]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 5
     class: one_arm
     family: temple_pinch
@@ -59,7 +59,7 @@ grasps:
         position: [0.046868, 0.153458, 0.148955]
         orientation_wxyz: [0.261637537, -0.343502008, -0.124791335, 0.893296867]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1988, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 6
     class: one_arm
     family: temple_pinch
@@ -68,7 +68,7 @@ grasps:
         position: [0.058041, 0.198977, 0.090165]
         orientation_wxyz: [0.174079759, -0.34244844, 0.120140272, 0.915418822]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 7
     class: one_arm
     family: temple_pinch
@@ -77,7 +77,7 @@ grasps:
         position: [0.06071, 0.209849, 0.015817]
         orientation_wxyz: [0.074658732, -0.318057576, 0.356884517, 0.875156496]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1913, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2075, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 8
     class: one_arm
     family: temple_pinch
@@ -86,7 +86,7 @@ grasps:
         position: [0.05416, 0.183162, -0.054169]
         orientation_wxyz: [0.029850163, 0.271991615, -0.569307673, -0.775253702]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1988, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 9
     class: one_arm
     family: temple_pinch
@@ -95,7 +95,7 @@ grasps:
         position: [0.040145, 0.126067, -0.101039]
         orientation_wxyz: [0.132324819, 0.207389874, -0.742933452, -0.622518649]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 10
     class: one_arm
     family: temple_pinch
@@ -104,7 +104,7 @@ grasps:
         position: [0.035868, 0.156158, 0.148955]
         orientation_wxyz: [0.261637537, -0.343502008, -0.124791335, 0.893296867]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1988, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 11
     class: one_arm
     family: temple_pinch
@@ -113,7 +113,7 @@ grasps:
         position: [0.047041, 0.201677, 0.090165]
         orientation_wxyz: [0.174079759, -0.34244844, 0.120140272, 0.915418822]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 12
     class: one_arm
     family: temple_pinch
@@ -122,7 +122,7 @@ grasps:
         position: [0.04971, 0.212549, 0.015817]
         orientation_wxyz: [0.074658732, -0.318057576, 0.356884517, 0.875156496]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1913, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2075, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 13
     class: one_arm
     family: temple_pinch
@@ -131,7 +131,7 @@ grasps:
         position: [0.04316, 0.185862, -0.054169]
         orientation_wxyz: [0.029850163, 0.271991615, -0.569307673, -0.775253702]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1988, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 14
     class: one_arm
     family: temple_pinch
@@ -140,7 +140,7 @@ grasps:
         position: [0.029145, 0.128767, -0.101039]
         orientation_wxyz: [0.132324819, 0.207389874, -0.742933452, -0.622518649]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 15
     class: one_arm
     family: temple_pinch
@@ -149,7 +149,7 @@ grasps:
         position: [0.024868, 0.158858, 0.148955]
         orientation_wxyz: [0.261637537, -0.343502008, -0.124791335, 0.893296867]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1988, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 16
     class: one_arm
     family: temple_pinch
@@ -158,7 +158,7 @@ grasps:
         position: [0.036041, 0.204377, 0.090165]
         orientation_wxyz: [0.174079759, -0.34244844, 0.120140272, 0.915418822]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 17
     class: one_arm
     family: temple_pinch
@@ -167,7 +167,7 @@ grasps:
         position: [0.03871, 0.215249, 0.015817]
         orientation_wxyz: [0.074658732, -0.318057576, 0.356884517, 0.875156496]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1913, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2075, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 18
     class: one_arm
     family: temple_pinch
@@ -176,7 +176,7 @@ grasps:
         position: [0.03216, 0.188562, -0.054169]
         orientation_wxyz: [0.029850163, 0.271991615, -0.569307673, -0.775253702]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1988, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 19
     class: one_arm
     family: temple_pinch
@@ -185,7 +185,7 @@ grasps:
         position: [0.018145, 0.131467, -0.101039]
         orientation_wxyz: [0.132324819, 0.207389874, -0.742933452, -0.622518649]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 20
     class: one_arm
     family: temple_pinch
@@ -194,7 +194,7 @@ grasps:
         position: [0.013868, 0.161558, 0.148955]
         orientation_wxyz: [0.261637537, -0.343502008, -0.124791335, 0.893296867]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1988, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 21
     class: one_arm
     family: temple_pinch
@@ -203,7 +203,7 @@ grasps:
         position: [0.025041, 0.207077, 0.090165]
         orientation_wxyz: [0.174079759, -0.34244844, 0.120140272, 0.915418822]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 22
     class: one_arm
     family: temple_pinch
@@ -212,7 +212,7 @@ grasps:
         position: [0.02771, 0.217949, 0.015817]
         orientation_wxyz: [0.074658732, -0.318057576, 0.356884517, 0.875156496]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1913, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2075, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 23
     class: one_arm
     family: temple_pinch
@@ -221,7 +221,7 @@ grasps:
         position: [0.02116, 0.191262, -0.054169]
         orientation_wxyz: [0.029850163, 0.271991615, -0.569307673, -0.775253702]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1988, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 24
     class: one_arm
     family: temple_pinch
@@ -230,7 +230,7 @@ grasps:
         position: [0.007145, 0.134167, -0.101039]
         orientation_wxyz: [0.132324819, 0.207389874, -0.742933452, -0.622518649]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 25
     class: one_arm
     family: temple_pinch
@@ -239,7 +239,7 @@ grasps:
         position: [0.002868, 0.164258, 0.148955]
         orientation_wxyz: [0.261637537, -0.343502008, -0.124791335, 0.893296867]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1988, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 26
     class: one_arm
     family: temple_pinch
@@ -248,7 +248,7 @@ grasps:
         position: [0.014041, 0.209777, 0.090165]
         orientation_wxyz: [0.174079759, -0.34244844, 0.120140272, 0.915418822]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 27
     class: one_arm
     family: temple_pinch
@@ -257,7 +257,7 @@ grasps:
         position: [0.01671, 0.220649, 0.015817]
         orientation_wxyz: [0.074658732, -0.318057576, 0.356884517, 0.875156496]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1913, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2075, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 28
     class: one_arm
     family: temple_pinch
@@ -266,7 +266,7 @@ grasps:
         position: [0.01016, 0.193962, -0.054169]
         orientation_wxyz: [0.029850163, 0.271991615, -0.569307673, -0.775253702]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1988, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 29
     class: one_arm
     family: temple_pinch
@@ -275,7 +275,7 @@ grasps:
         position: [-0.003855, 0.136867, -0.101039]
         orientation_wxyz: [0.132324819, 0.207389874, -0.742933452, -0.622518649]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 30
     class: one_arm
     family: temple_pinch
@@ -284,7 +284,7 @@ grasps:
         position: [-0.008132, 0.166958, 0.148955]
         orientation_wxyz: [0.261637537, -0.343502008, -0.124791335, 0.893296867]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1988, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 31
     class: one_arm
     family: temple_pinch
@@ -293,7 +293,7 @@ grasps:
         position: [0.003041, 0.212477, 0.090165]
         orientation_wxyz: [0.174079759, -0.34244844, 0.120140272, 0.915418822]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 32
     class: one_arm
     family: temple_pinch
@@ -302,7 +302,7 @@ grasps:
         position: [0.00571, 0.223349, 0.015817]
         orientation_wxyz: [0.074658732, -0.318057576, 0.356884517, 0.875156496]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1913, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2075, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 33
     class: one_arm
     family: temple_pinch
@@ -311,7 +311,7 @@ grasps:
         position: [-0.00084, 0.196662, -0.054169]
         orientation_wxyz: [0.029850163, 0.271991615, -0.569307673, -0.775253702]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.2013, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 34
     class: one_arm
     family: temple_pinch
@@ -320,7 +320,7 @@ grasps:
         position: [-0.014855, 0.139567, -0.101039]
         orientation_wxyz: [0.132324819, 0.207389874, -0.742933452, -0.622518649]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 35
     class: one_arm
     family: temple_pinch
@@ -329,7 +329,7 @@ grasps:
         position: [0.016739, 0.016806, 0.148955]
         orientation_wxyz: [0.041152222, -0.303852042, -0.203077433, 0.929913968]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1988, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 36
     class: one_arm
     family: temple_pinch
@@ -338,17 +338,8 @@ grasps:
         position: [0.005566, 0.062325, 0.090165]
         orientation_wxyz: [0.049154868, 0.361215312, -0.035044505, -0.930526292]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 37
-    class: one_arm
-    family: temple_pinch
-    effectors:
-      - effector: left_hand
-        position: [0.002898, 0.073197, 0.015817]
-        orientation_wxyz: [0.136112135, 0.393962356, -0.270778218, -0.867724787]
-        posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 38
     class: one_arm
     family: temple_pinch
     effectors:
@@ -356,8 +347,8 @@ grasps:
         position: [0.009448, 0.046511, -0.054169]
         orientation_wxyz: [0.213793584, 0.399861516, -0.488058842, -0.745789272]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 39
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1988, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 1.1, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+  - id: 38
     class: one_arm
     family: temple_pinch
     effectors:
@@ -365,8 +356,8 @@ grasps:
         position: [0.023462, -0.010585, -0.101039]
         orientation_wxyz: [0.276905355, 0.378510774, -0.672079063, -0.57302945]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 40
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 0.9, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 39
     class: one_arm
     family: temple_pinch
     effectors:
@@ -374,8 +365,8 @@ grasps:
         position: [0.005739, 0.014106, 0.148955]
         orientation_wxyz: [0.041152222, -0.303852042, -0.203077433, 0.929913968]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 41
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1988, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 40
     class: one_arm
     family: temple_pinch
     effectors:
@@ -383,17 +374,8 @@ grasps:
         position: [-0.005434, 0.059625, 0.090165]
         orientation_wxyz: [0.049154868, 0.361215312, -0.035044505, -0.930526292]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 42
-    class: one_arm
-    family: temple_pinch
-    effectors:
-      - effector: left_hand
-        position: [-0.008102, 0.070497, 0.015817]
-        orientation_wxyz: [0.136112135, 0.393962356, -0.270778218, -0.867724787]
-        posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 43
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 41
     class: one_arm
     family: temple_pinch
     effectors:
@@ -401,8 +383,8 @@ grasps:
         position: [-0.001552, 0.043811, -0.054169]
         orientation_wxyz: [0.213793584, 0.399861516, -0.488058842, -0.745789272]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 44
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1988, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 42
     class: one_arm
     family: temple_pinch
     effectors:
@@ -410,8 +392,8 @@ grasps:
         position: [0.012462, -0.013285, -0.101039]
         orientation_wxyz: [0.276905355, 0.378510774, -0.672079063, -0.57302945]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 45
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 43
     class: one_arm
     family: temple_pinch
     effectors:
@@ -419,8 +401,8 @@ grasps:
         position: [-0.005261, 0.011406, 0.148955]
         orientation_wxyz: [0.041152222, -0.303852042, -0.203077433, 0.929913968]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 46
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1988, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 44
     class: one_arm
     family: temple_pinch
     effectors:
@@ -428,17 +410,8 @@ grasps:
         position: [-0.016434, 0.056925, 0.090165]
         orientation_wxyz: [0.049154868, 0.361215312, -0.035044505, -0.930526292]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 47
-    class: one_arm
-    family: temple_pinch
-    effectors:
-      - effector: left_hand
-        position: [-0.019102, 0.067797, 0.015817]
-        orientation_wxyz: [0.136112135, 0.393962356, -0.270778218, -0.867724787]
-        posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 48
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 45
     class: one_arm
     family: temple_pinch
     effectors:
@@ -446,8 +419,8 @@ grasps:
         position: [-0.012552, 0.041111, -0.054169]
         orientation_wxyz: [0.213793584, 0.399861516, -0.488058842, -0.745789272]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 49
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1988, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 46
     class: one_arm
     family: temple_pinch
     effectors:
@@ -455,8 +428,8 @@ grasps:
         position: [0.001462, -0.015985, -0.101039]
         orientation_wxyz: [0.276905355, 0.378510774, -0.672079063, -0.57302945]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 50
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 47
     class: one_arm
     family: temple_pinch
     effectors:
@@ -464,8 +437,8 @@ grasps:
         position: [-0.016261, 0.008706, 0.148955]
         orientation_wxyz: [0.041152222, -0.303852042, -0.203077433, 0.929913968]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 51
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1988, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 48
     class: one_arm
     family: temple_pinch
     effectors:
@@ -473,8 +446,8 @@ grasps:
         position: [-0.027434, 0.054225, 0.090165]
         orientation_wxyz: [0.049154868, 0.361215312, -0.035044505, -0.930526292]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 52
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 49
     class: one_arm
     family: temple_pinch
     effectors:
@@ -482,8 +455,8 @@ grasps:
         position: [-0.030102, 0.065097, 0.015817]
         orientation_wxyz: [0.136112135, 0.393962356, -0.270778218, -0.867724787]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 53
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1913, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2075, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 50
     class: one_arm
     family: temple_pinch
     effectors:
@@ -491,8 +464,8 @@ grasps:
         position: [-0.023552, 0.038411, -0.054169]
         orientation_wxyz: [0.213793584, 0.399861516, -0.488058842, -0.745789272]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 54
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1988, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 51
     class: one_arm
     family: temple_pinch
     effectors:
@@ -500,8 +473,8 @@ grasps:
         position: [-0.009538, -0.018685, -0.101039]
         orientation_wxyz: [0.276905355, 0.378510774, -0.672079063, -0.57302945]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 55
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 52
     class: one_arm
     family: temple_pinch
     effectors:
@@ -509,8 +482,8 @@ grasps:
         position: [-0.027261, 0.006006, 0.148955]
         orientation_wxyz: [0.041152222, -0.303852042, -0.203077433, 0.929913968]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 56
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1988, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 53
     class: one_arm
     family: temple_pinch
     effectors:
@@ -518,8 +491,8 @@ grasps:
         position: [-0.038434, 0.051525, 0.090165]
         orientation_wxyz: [0.049154868, 0.361215312, -0.035044505, -0.930526292]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 57
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 54
     class: one_arm
     family: temple_pinch
     effectors:
@@ -527,8 +500,8 @@ grasps:
         position: [-0.041102, 0.062397, 0.015817]
         orientation_wxyz: [0.136112135, 0.393962356, -0.270778218, -0.867724787]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 58
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1913, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2075, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 55
     class: one_arm
     family: temple_pinch
     effectors:
@@ -536,8 +509,8 @@ grasps:
         position: [-0.034552, 0.035711, -0.054169]
         orientation_wxyz: [0.213793584, 0.399861516, -0.488058842, -0.745789272]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 59
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1988, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 56
     class: one_arm
     family: temple_pinch
     effectors:
@@ -545,8 +518,8 @@ grasps:
         position: [-0.020538, -0.021385, -0.101039]
         orientation_wxyz: [0.276905355, 0.378510774, -0.672079063, -0.57302945]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 60
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 57
     class: one_arm
     family: temple_pinch
     effectors:
@@ -554,8 +527,8 @@ grasps:
         position: [-0.038261, 0.003306, 0.148955]
         orientation_wxyz: [0.041152222, -0.303852042, -0.203077433, 0.929913968]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 61
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1988, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 58
     class: one_arm
     family: temple_pinch
     effectors:
@@ -563,8 +536,8 @@ grasps:
         position: [-0.049434, 0.048825, 0.090165]
         orientation_wxyz: [0.049154868, 0.361215312, -0.035044505, -0.930526292]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 62
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 59
     class: one_arm
     family: temple_pinch
     effectors:
@@ -572,8 +545,8 @@ grasps:
         position: [-0.052102, 0.059697, 0.015817]
         orientation_wxyz: [0.136112135, 0.393962356, -0.270778218, -0.867724787]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 63
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1913, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2075, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 60
     class: one_arm
     family: temple_pinch
     effectors:
@@ -581,8 +554,8 @@ grasps:
         position: [-0.045552, 0.033011, -0.054169]
         orientation_wxyz: [0.213793584, 0.399861516, -0.488058842, -0.745789272]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 64
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1988, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 61
     class: one_arm
     family: temple_pinch
     effectors:
@@ -590,8 +563,8 @@ grasps:
         position: [-0.031538, -0.024085, -0.101039]
         orientation_wxyz: [0.276905355, 0.378510774, -0.672079063, -0.57302945]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 65
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 62
     class: one_arm
     family: temple_pinch
     effectors:
@@ -599,8 +572,8 @@ grasps:
         position: [-0.049261, 0.000606, 0.148955]
         orientation_wxyz: [0.041152222, -0.303852042, -0.203077433, 0.929913968]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 66
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.2013, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 63
     class: one_arm
     family: temple_pinch
     effectors:
@@ -608,8 +581,8 @@ grasps:
         position: [-0.060434, 0.046125, 0.090165]
         orientation_wxyz: [0.049154868, 0.361215312, -0.035044505, -0.930526292]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 67
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 64
     class: one_arm
     family: temple_pinch
     effectors:
@@ -617,8 +590,8 @@ grasps:
         position: [-0.063102, 0.056997, 0.015817]
         orientation_wxyz: [0.136112135, 0.393962356, -0.270778218, -0.867724787]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 68
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1913, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2075, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 65
     class: one_arm
     family: temple_pinch
     effectors:
@@ -626,8 +599,8 @@ grasps:
         position: [-0.056552, 0.030311, -0.054169]
         orientation_wxyz: [0.213793584, 0.399861516, -0.488058842, -0.745789272]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 69
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1988, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 66
     class: one_arm
     family: temple_pinch
     effectors:
@@ -635,17 +608,8 @@ grasps:
         position: [-0.042538, -0.026785, -0.101039]
         orientation_wxyz: [0.276905355, 0.378510774, -0.672079063, -0.57302945]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 70
-    class: one_arm
-    family: rim_pinch
-    effectors:
-      - effector: left_hand
-        position: [-0.078684, 0.041949, 0.026229]
-        orientation_wxyz: [0.800180575, -0.015498547, -0.342439663, -0.492144206]
-        posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 71
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 67
     class: one_arm
     family: rim_pinch
     effectors:
@@ -653,44 +617,8 @@ grasps:
         position: [0.049367, 0.197384, 0.066701]
         orientation_wxyz: [0.290057111, -0.332974733, -0.088964597, -0.892793369]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 72
-    class: one_arm
-    family: rim_pinch
-    effectors:
-      - effector: left_hand
-        position: [0.081933, -0.08197, -0.006036]
-        orientation_wxyz: [0.84156911, 0.311056477, -0.395318218, 0.196796358]
-        posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 73
-    class: one_arm
-    family: rim_pinch
-    effectors:
-      - effector: left_hand
-        position: [-0.078684, 0.041213, 0.024459]
-        orientation_wxyz: [0.7604739, 0.249416527, -0.160858592, -0.577577143]
-        posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 74
-    class: one_arm
-    family: rim_pinch
-    effectors:
-      - effector: left_hand
-        position: [0.049367, 0.137583, 0.152953]
-        orientation_wxyz: [0.383686384, -0.218609374, 0.21062633, -0.87214176]
-        posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 75
-    class: one_arm
-    family: rim_pinch
-    effectors:
-      - effector: left_hand
-        position: [0.081933, -0.035618, -0.077981]
-        orientation_wxyz: [0.691786119, 0.57133761, -0.438114732, 0.055324331]
-        posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 76
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.0295, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.805, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 68
     class: one_arm
     family: rim_pinch
     effectors:
@@ -698,8 +626,8 @@ grasps:
         position: [-0.078684, 0.037442, 0.024325]
         orientation_wxyz: [0.675539821, 0.429156275, -0.01354061, -0.599405951]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 77
+        fingers: {thumbMetacarpal: 0.3885, thumbProximal: -0.1745, thumbDistal: -0.2068, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2225, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 0.5, middleDistal: 0, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.15, ringDistal: 0, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 69
     class: one_arm
     family: rim_pinch
     effectors:
@@ -707,8 +635,8 @@ grasps:
         position: [0.049367, 0.060718, 0.183247]
         orientation_wxyz: [0.425730498, -0.117298096, 0.41908554, -0.793323396]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 78
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.3063, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.805, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 70
     class: one_arm
     family: rim_pinch
     effectors:
@@ -716,8 +644,8 @@ grasps:
         position: [0.081933, 0.018886, -0.102374]
         orientation_wxyz: [0.529627079, 0.72421672, -0.438234854, -0.05436463]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 79
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.2013, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.225, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 0.3, middleDistal: 0, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 71
     class: one_arm
     family: rim_pinch
     effectors:
@@ -725,8 +653,8 @@ grasps:
         position: [-0.078684, 0.023777, 0.023625]
         orientation_wxyz: [0.606217064, 0.522522754, 0.073465977, -0.595040833]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 80
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.1913, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.23, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 72
     class: one_arm
     family: rim_pinch
     effectors:
@@ -734,8 +662,8 @@ grasps:
         position: [0.049367, 0.000501, 0.182547]
         orientation_wxyz: [0.438234854, -0.05436463, 0.529627079, -0.72421672]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 81
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.057, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.805, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 73
     class: one_arm
     family: rim_pinch
     effectors:
@@ -743,17 +671,8 @@ grasps:
         position: [0.081933, 0.042334, -0.103074]
         orientation_wxyz: [0.41908554, 0.793323396, -0.425730498, -0.117298096]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 82
-    class: one_arm
-    family: rim_pinch
-    effectors:
-      - effector: left_hand
-        position: [-0.078684, 0.020922, 0.02156]
-        orientation_wxyz: [0.458729204, 0.655817562, 0.217859412, -0.55857687]
-        posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 83
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.2013, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.23, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 0.45, middleDistal: 0, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 74
     class: one_arm
     family: rim_pinch
     effectors:
@@ -761,8 +680,8 @@ grasps:
         position: [0.049367, -0.075449, 0.150054]
         orientation_wxyz: [0.438114732, 0.055324331, 0.691786119, -0.57133761]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 84
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.2263, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.805, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 75
     class: one_arm
     family: rim_pinch
     effectors:
@@ -770,8 +689,8 @@ grasps:
         position: [0.081933, 0.097752, -0.08088]
         orientation_wxyz: [0.21062633, 0.87214176, -0.383686384, -0.218609374]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 85
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.3238, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.245, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 0.55, middleDistal: 0, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 76
     class: one_arm
     family: rim_pinch
     effectors:
@@ -779,8 +698,8 @@ grasps:
         position: [-0.078684, 0.022833, 0.021553]
         orientation_wxyz: [0.216624723, 0.770456285, 0.389977875, -0.455398836]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 86
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: -0.1037, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.015, indexDistal: 1.3963, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 77
     class: one_arm
     family: rim_pinch
     effectors:
@@ -788,8 +707,8 @@ grasps:
         position: [0.049367, -0.132601, 0.062025]
         orientation_wxyz: [0.395318218, 0.196796358, 0.84156911, -0.311056477]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 87
+        fingers: {thumbMetacarpal: -0.0115, thumbProximal: 0.003, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.805, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 78
     class: one_arm
     family: rim_pinch
     effectors:
@@ -797,8 +716,8 @@ grasps:
         position: [0.081933, 0.146752, -0.010712]
         orientation_wxyz: [0.088964597, -0.892793369, 0.290057111, 0.332974733]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 88
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.255, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.745, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 0.6, middleDistal: 0, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 0.15, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.7}
+  - id: 79
     class: one_arm
     family: rim_pinch
     effectors:
@@ -806,8 +725,8 @@ grasps:
         position: [-0.078684, -0.024051, 0.026229]
         orientation_wxyz: [0.800180575, -0.015498547, -0.342439663, -0.492144206]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 89
+        fingers: {thumbMetacarpal: 0.4385, thumbProximal: -0.1745, thumbDistal: 0.0282, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.0775, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 80
     class: one_arm
     family: rim_pinch
     effectors:
@@ -815,44 +734,8 @@ grasps:
         position: [0.049367, 0.131384, 0.066701]
         orientation_wxyz: [0.290057111, -0.332974733, -0.088964597, -0.892793369]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 90
-    class: one_arm
-    family: rim_pinch
-    effectors:
-      - effector: left_hand
-        position: [0.081933, -0.14797, -0.006036]
-        orientation_wxyz: [0.84156911, 0.311056477, -0.395318218, 0.196796358]
-        posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 91
-    class: one_arm
-    family: rim_pinch
-    effectors:
-      - effector: left_hand
-        position: [-0.078684, -0.024787, 0.024459]
-        orientation_wxyz: [0.7604739, 0.249416527, -0.160858592, -0.577577143]
-        posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 92
-    class: one_arm
-    family: rim_pinch
-    effectors:
-      - effector: left_hand
-        position: [0.049367, 0.071583, 0.152953]
-        orientation_wxyz: [0.383686384, -0.218609374, 0.21062633, -0.87214176]
-        posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 93
-    class: one_arm
-    family: rim_pinch
-    effectors:
-      - effector: left_hand
-        position: [0.081933, -0.101618, -0.077981]
-        orientation_wxyz: [0.691786119, 0.57133761, -0.438114732, 0.055324331]
-        posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 94
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: 0.063, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.805, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 0.6, middleDistal: 0, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 0.75, ringDistal: 0, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 81
     class: one_arm
     family: rim_pinch
     effectors:
@@ -860,8 +743,8 @@ grasps:
         position: [-0.078684, -0.028558, 0.024325]
         orientation_wxyz: [0.675539821, 0.429156275, -0.01354061, -0.599405951]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 95
+        fingers: {thumbMetacarpal: 0.3885, thumbProximal: -0.1745, thumbDistal: -0.1568, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2225, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 82
     class: one_arm
     family: rim_pinch
     effectors:
@@ -869,26 +752,8 @@ grasps:
         position: [0.049367, -0.005282, 0.183247]
         orientation_wxyz: [0.425730498, -0.117298096, 0.41908554, -0.793323396]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 96
-    class: one_arm
-    family: rim_pinch
-    effectors:
-      - effector: left_hand
-        position: [0.081933, -0.047114, -0.102374]
-        orientation_wxyz: [0.529627079, 0.72421672, -0.438234854, -0.05436463]
-        posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 97
-    class: one_arm
-    family: rim_pinch
-    effectors:
-      - effector: left_hand
-        position: [-0.078684, -0.042223, 0.023625]
-        orientation_wxyz: [0.606217064, 0.522522754, 0.073465977, -0.595040833]
-        posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 98
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.3063, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.805, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 83
     class: one_arm
     family: rim_pinch
     effectors:
@@ -896,26 +761,8 @@ grasps:
         position: [0.049367, -0.065499, 0.182547]
         orientation_wxyz: [0.438234854, -0.05436463, 0.529627079, -0.72421672]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 99
-    class: one_arm
-    family: rim_pinch
-    effectors:
-      - effector: left_hand
-        position: [0.081933, -0.023666, -0.103074]
-        orientation_wxyz: [0.41908554, 0.793323396, -0.425730498, -0.117298096]
-        posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 100
-    class: one_arm
-    family: rim_pinch
-    effectors:
-      - effector: left_hand
-        position: [-0.078684, -0.045078, 0.02156]
-        orientation_wxyz: [0.458729204, 0.655817562, 0.217859412, -0.55857687]
-        posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 101
+        fingers: {thumbMetacarpal: 0.2885, thumbProximal: -0.1745, thumbDistal: 0.8682, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.805, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 84
     class: one_arm
     family: rim_pinch
     effectors:
@@ -923,8 +770,8 @@ grasps:
         position: [0.049367, -0.141449, 0.150054]
         orientation_wxyz: [0.438114732, 0.055324331, 0.691786119, -0.57133761]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 102
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5463, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.805, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 85
     class: one_arm
     family: rim_pinch
     effectors:
@@ -932,17 +779,8 @@ grasps:
         position: [0.081933, 0.031752, -0.08088]
         orientation_wxyz: [0.21062633, 0.87214176, -0.383686384, -0.218609374]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 103
-    class: one_arm
-    family: rim_pinch
-    effectors:
-      - effector: left_hand
-        position: [-0.078684, -0.043167, 0.021553]
-        orientation_wxyz: [0.216624723, 0.770456285, 0.389977875, -0.455398836]
-        posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 104
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.3238, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.15, indexDistal: 0.935, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 0.55, middleDistal: 0, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 0.8, ringDistal: 0, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 0.8, littleDistal: 0}
+  - id: 86
     class: one_arm
     family: rim_pinch
     effectors:
@@ -950,17 +788,8 @@ grasps:
         position: [0.049367, -0.198601, 0.062025]
         orientation_wxyz: [0.395318218, 0.196796358, 0.84156911, -0.311056477]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 105
-    class: one_arm
-    family: rim_pinch
-    effectors:
-      - effector: left_hand
-        position: [0.081933, 0.080752, -0.010712]
-        orientation_wxyz: [0.088964597, -0.892793369, 0.290057111, 0.332974733]
-        posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 106
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.0445, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.805, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 87
     class: one_arm
     family: temple_pinch
     effectors:
@@ -968,8 +797,8 @@ grasps:
         position: [0.057868, -0.150758, 0.148955]
         orientation_wxyz: [0.261637537, 0.343502008, -0.124791335, -0.893296867]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 107
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1988, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 88
     class: one_arm
     family: temple_pinch
     effectors:
@@ -977,8 +806,8 @@ grasps:
         position: [0.069041, -0.196277, 0.090165]
         orientation_wxyz: [0.174079759, 0.34244844, 0.120140272, -0.915418822]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 108
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 89
     class: one_arm
     family: temple_pinch
     effectors:
@@ -986,8 +815,8 @@ grasps:
         position: [0.07171, -0.207149, 0.015817]
         orientation_wxyz: [0.074658732, 0.318057576, 0.356884517, -0.875156496]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 109
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1913, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2075, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 90
     class: one_arm
     family: temple_pinch
     effectors:
@@ -995,8 +824,8 @@ grasps:
         position: [0.06516, -0.180462, -0.054169]
         orientation_wxyz: [0.029850163, -0.271991615, -0.569307673, 0.775253702]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 110
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1988, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 91
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1004,8 +833,8 @@ grasps:
         position: [0.051145, -0.123367, -0.101039]
         orientation_wxyz: [0.132324819, -0.207389874, -0.742933452, 0.622518649]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 111
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 92
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1013,8 +842,8 @@ grasps:
         position: [0.046868, -0.153458, 0.148955]
         orientation_wxyz: [0.261637537, 0.343502008, -0.124791335, -0.893296867]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 112
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1988, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 93
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1022,8 +851,8 @@ grasps:
         position: [0.058041, -0.198977, 0.090165]
         orientation_wxyz: [0.174079759, 0.34244844, 0.120140272, -0.915418822]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 113
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 94
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1031,8 +860,8 @@ grasps:
         position: [0.06071, -0.209849, 0.015817]
         orientation_wxyz: [0.074658732, 0.318057576, 0.356884517, -0.875156496]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 114
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1913, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2075, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 95
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1040,8 +869,8 @@ grasps:
         position: [0.05416, -0.183162, -0.054169]
         orientation_wxyz: [0.029850163, -0.271991615, -0.569307673, 0.775253702]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 115
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1988, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 96
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1049,8 +878,8 @@ grasps:
         position: [0.040145, -0.126067, -0.101039]
         orientation_wxyz: [0.132324819, -0.207389874, -0.742933452, 0.622518649]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 116
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 97
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1058,8 +887,8 @@ grasps:
         position: [0.035868, -0.156158, 0.148955]
         orientation_wxyz: [0.261637537, 0.343502008, -0.124791335, -0.893296867]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 117
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1988, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 98
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1067,8 +896,8 @@ grasps:
         position: [0.047041, -0.201677, 0.090165]
         orientation_wxyz: [0.174079759, 0.34244844, 0.120140272, -0.915418822]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 118
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 99
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1076,8 +905,8 @@ grasps:
         position: [0.04971, -0.212549, 0.015817]
         orientation_wxyz: [0.074658732, 0.318057576, 0.356884517, -0.875156496]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 119
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1913, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2075, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 100
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1085,8 +914,8 @@ grasps:
         position: [0.04316, -0.185862, -0.054169]
         orientation_wxyz: [0.029850163, -0.271991615, -0.569307673, 0.775253702]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 120
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1988, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 101
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1094,8 +923,8 @@ grasps:
         position: [0.029145, -0.128767, -0.101039]
         orientation_wxyz: [0.132324819, -0.207389874, -0.742933452, 0.622518649]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 121
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 102
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1103,8 +932,8 @@ grasps:
         position: [0.024868, -0.158858, 0.148955]
         orientation_wxyz: [0.261637537, 0.343502008, -0.124791335, -0.893296867]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 122
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1988, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 103
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1112,8 +941,8 @@ grasps:
         position: [0.036041, -0.204377, 0.090165]
         orientation_wxyz: [0.174079759, 0.34244844, 0.120140272, -0.915418822]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 123
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 104
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1121,8 +950,8 @@ grasps:
         position: [0.03871, -0.215249, 0.015817]
         orientation_wxyz: [0.074658732, 0.318057576, 0.356884517, -0.875156496]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 124
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1913, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2075, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 105
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1130,8 +959,8 @@ grasps:
         position: [0.03216, -0.188562, -0.054169]
         orientation_wxyz: [0.029850163, -0.271991615, -0.569307673, 0.775253702]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 125
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1988, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 106
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1139,8 +968,8 @@ grasps:
         position: [0.018145, -0.131467, -0.101039]
         orientation_wxyz: [0.132324819, -0.207389874, -0.742933452, 0.622518649]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 126
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 107
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1148,8 +977,8 @@ grasps:
         position: [0.013868, -0.161558, 0.148955]
         orientation_wxyz: [0.261637537, 0.343502008, -0.124791335, -0.893296867]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 127
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1988, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 108
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1157,8 +986,8 @@ grasps:
         position: [0.025041, -0.207077, 0.090165]
         orientation_wxyz: [0.174079759, 0.34244844, 0.120140272, -0.915418822]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 128
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 109
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1166,8 +995,8 @@ grasps:
         position: [0.02771, -0.217949, 0.015817]
         orientation_wxyz: [0.074658732, 0.318057576, 0.356884517, -0.875156496]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 129
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1913, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2075, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 110
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1175,8 +1004,8 @@ grasps:
         position: [0.02116, -0.191262, -0.054169]
         orientation_wxyz: [0.029850163, -0.271991615, -0.569307673, 0.775253702]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 130
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1988, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 111
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1184,8 +1013,8 @@ grasps:
         position: [0.007145, -0.134167, -0.101039]
         orientation_wxyz: [0.132324819, -0.207389874, -0.742933452, 0.622518649]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 131
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 112
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1193,8 +1022,8 @@ grasps:
         position: [0.002868, -0.164258, 0.148955]
         orientation_wxyz: [0.261637537, 0.343502008, -0.124791335, -0.893296867]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 132
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1988, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 113
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1202,8 +1031,8 @@ grasps:
         position: [0.014041, -0.209777, 0.090165]
         orientation_wxyz: [0.174079759, 0.34244844, 0.120140272, -0.915418822]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 133
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 114
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1211,8 +1040,8 @@ grasps:
         position: [0.01671, -0.220649, 0.015817]
         orientation_wxyz: [0.074658732, 0.318057576, 0.356884517, -0.875156496]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 134
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1913, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2075, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 115
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1220,8 +1049,8 @@ grasps:
         position: [0.01016, -0.193962, -0.054169]
         orientation_wxyz: [0.029850163, -0.271991615, -0.569307673, 0.775253702]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 135
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1988, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 116
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1229,8 +1058,8 @@ grasps:
         position: [-0.003855, -0.136867, -0.101039]
         orientation_wxyz: [0.132324819, -0.207389874, -0.742933452, 0.622518649]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 136
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 117
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1238,8 +1067,8 @@ grasps:
         position: [-0.008132, -0.166958, 0.148955]
         orientation_wxyz: [0.261637537, 0.343502008, -0.124791335, -0.893296867]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 137
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1988, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 118
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1247,8 +1076,8 @@ grasps:
         position: [0.003041, -0.212477, 0.090165]
         orientation_wxyz: [0.174079759, 0.34244844, 0.120140272, -0.915418822]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 138
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 119
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1256,8 +1085,8 @@ grasps:
         position: [0.00571, -0.223349, 0.015817]
         orientation_wxyz: [0.074658732, 0.318057576, 0.356884517, -0.875156496]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 139
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1913, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2075, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 120
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1265,8 +1094,8 @@ grasps:
         position: [-0.00084, -0.196662, -0.054169]
         orientation_wxyz: [0.029850163, -0.271991615, -0.569307673, 0.775253702]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 140
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.2013, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 121
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1274,8 +1103,8 @@ grasps:
         position: [-0.014855, -0.139567, -0.101039]
         orientation_wxyz: [0.132324819, -0.207389874, -0.742933452, 0.622518649]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 141
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 122
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1283,8 +1112,8 @@ grasps:
         position: [0.016739, -0.016806, 0.148955]
         orientation_wxyz: [0.041152222, 0.303852042, -0.203077433, -0.929913968]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 142
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1988, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 123
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1292,17 +1121,8 @@ grasps:
         position: [0.005566, -0.062325, 0.090165]
         orientation_wxyz: [0.049154868, -0.361215312, -0.035044505, 0.930526292]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 143
-    class: one_arm
-    family: temple_pinch
-    effectors:
-      - effector: right_hand
-        position: [0.002898, -0.073197, 0.015817]
-        orientation_wxyz: [0.136112135, -0.393962356, -0.270778218, 0.867724787]
-        posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 144
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 124
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1310,8 +1130,8 @@ grasps:
         position: [0.009448, -0.046511, -0.054169]
         orientation_wxyz: [0.213793584, -0.399861516, -0.488058842, 0.745789272]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 145
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1988, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 1.1, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+  - id: 125
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1319,8 +1139,8 @@ grasps:
         position: [0.023462, 0.010585, -0.101039]
         orientation_wxyz: [0.276905355, -0.378510774, -0.672079063, 0.57302945]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 146
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 0.9, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 126
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1328,8 +1148,8 @@ grasps:
         position: [0.005739, -0.014106, 0.148955]
         orientation_wxyz: [0.041152222, 0.303852042, -0.203077433, -0.929913968]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 147
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1988, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 127
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1337,17 +1157,8 @@ grasps:
         position: [-0.005434, -0.059625, 0.090165]
         orientation_wxyz: [0.049154868, -0.361215312, -0.035044505, 0.930526292]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 148
-    class: one_arm
-    family: temple_pinch
-    effectors:
-      - effector: right_hand
-        position: [-0.008102, -0.070497, 0.015817]
-        orientation_wxyz: [0.136112135, -0.393962356, -0.270778218, 0.867724787]
-        posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 149
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 128
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1355,8 +1166,8 @@ grasps:
         position: [-0.001552, -0.043811, -0.054169]
         orientation_wxyz: [0.213793584, -0.399861516, -0.488058842, 0.745789272]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 150
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1988, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 129
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1364,8 +1175,8 @@ grasps:
         position: [0.012462, 0.013285, -0.101039]
         orientation_wxyz: [0.276905355, -0.378510774, -0.672079063, 0.57302945]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 151
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 130
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1373,8 +1184,8 @@ grasps:
         position: [-0.005261, -0.011406, 0.148955]
         orientation_wxyz: [0.041152222, 0.303852042, -0.203077433, -0.929913968]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 152
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1988, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 131
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1382,17 +1193,8 @@ grasps:
         position: [-0.016434, -0.056925, 0.090165]
         orientation_wxyz: [0.049154868, -0.361215312, -0.035044505, 0.930526292]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 153
-    class: one_arm
-    family: temple_pinch
-    effectors:
-      - effector: right_hand
-        position: [-0.019102, -0.067797, 0.015817]
-        orientation_wxyz: [0.136112135, -0.393962356, -0.270778218, 0.867724787]
-        posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 154
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 132
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1400,8 +1202,8 @@ grasps:
         position: [-0.012552, -0.041111, -0.054169]
         orientation_wxyz: [0.213793584, -0.399861516, -0.488058842, 0.745789272]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 155
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1988, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 133
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1409,8 +1211,8 @@ grasps:
         position: [0.001462, 0.015985, -0.101039]
         orientation_wxyz: [0.276905355, -0.378510774, -0.672079063, 0.57302945]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 156
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 134
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1418,8 +1220,8 @@ grasps:
         position: [-0.016261, -0.008706, 0.148955]
         orientation_wxyz: [0.041152222, 0.303852042, -0.203077433, -0.929913968]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 157
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1988, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 135
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1427,8 +1229,8 @@ grasps:
         position: [-0.027434, -0.054225, 0.090165]
         orientation_wxyz: [0.049154868, -0.361215312, -0.035044505, 0.930526292]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 158
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 136
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1436,8 +1238,8 @@ grasps:
         position: [-0.030102, -0.065097, 0.015817]
         orientation_wxyz: [0.136112135, -0.393962356, -0.270778218, 0.867724787]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 159
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1913, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2075, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 137
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1445,8 +1247,8 @@ grasps:
         position: [-0.023552, -0.038411, -0.054169]
         orientation_wxyz: [0.213793584, -0.399861516, -0.488058842, 0.745789272]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 160
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1988, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 138
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1454,8 +1256,8 @@ grasps:
         position: [-0.009538, 0.018685, -0.101039]
         orientation_wxyz: [0.276905355, -0.378510774, -0.672079063, 0.57302945]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 161
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 139
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1463,8 +1265,8 @@ grasps:
         position: [-0.027261, -0.006006, 0.148955]
         orientation_wxyz: [0.041152222, 0.303852042, -0.203077433, -0.929913968]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 162
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1988, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 140
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1472,8 +1274,8 @@ grasps:
         position: [-0.038434, -0.051525, 0.090165]
         orientation_wxyz: [0.049154868, -0.361215312, -0.035044505, 0.930526292]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 163
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 141
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1481,8 +1283,8 @@ grasps:
         position: [-0.041102, -0.062397, 0.015817]
         orientation_wxyz: [0.136112135, -0.393962356, -0.270778218, 0.867724787]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 164
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1913, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2075, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 142
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1490,8 +1292,8 @@ grasps:
         position: [-0.034552, -0.035711, -0.054169]
         orientation_wxyz: [0.213793584, -0.399861516, -0.488058842, 0.745789272]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 165
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1988, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 143
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1499,8 +1301,8 @@ grasps:
         position: [-0.020538, 0.021385, -0.101039]
         orientation_wxyz: [0.276905355, -0.378510774, -0.672079063, 0.57302945]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 166
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 144
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1508,8 +1310,8 @@ grasps:
         position: [-0.038261, -0.003306, 0.148955]
         orientation_wxyz: [0.041152222, 0.303852042, -0.203077433, -0.929913968]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 167
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1988, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 145
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1517,8 +1319,8 @@ grasps:
         position: [-0.049434, -0.048825, 0.090165]
         orientation_wxyz: [0.049154868, -0.361215312, -0.035044505, 0.930526292]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 168
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 146
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1526,8 +1328,8 @@ grasps:
         position: [-0.052102, -0.059697, 0.015817]
         orientation_wxyz: [0.136112135, -0.393962356, -0.270778218, 0.867724787]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 169
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1913, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2075, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 147
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1535,8 +1337,8 @@ grasps:
         position: [-0.045552, -0.033011, -0.054169]
         orientation_wxyz: [0.213793584, -0.399861516, -0.488058842, 0.745789272]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 170
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1988, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 148
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1544,8 +1346,8 @@ grasps:
         position: [-0.031538, 0.024085, -0.101039]
         orientation_wxyz: [0.276905355, -0.378510774, -0.672079063, 0.57302945]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 171
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 149
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1553,8 +1355,8 @@ grasps:
         position: [-0.049261, -0.000606, 0.148955]
         orientation_wxyz: [0.041152222, 0.303852042, -0.203077433, -0.929913968]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 172
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.2013, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 150
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1562,8 +1364,8 @@ grasps:
         position: [-0.060434, -0.046125, 0.090165]
         orientation_wxyz: [0.049154868, -0.361215312, -0.035044505, 0.930526292]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 173
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 151
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1571,8 +1373,8 @@ grasps:
         position: [-0.063102, -0.056997, 0.015817]
         orientation_wxyz: [0.136112135, -0.393962356, -0.270778218, 0.867724787]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 174
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1913, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2075, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 152
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1580,8 +1382,8 @@ grasps:
         position: [-0.056552, -0.030311, -0.054169]
         orientation_wxyz: [0.213793584, -0.399861516, -0.488058842, 0.745789272]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 175
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1988, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 153
     class: one_arm
     family: temple_pinch
     effectors:
@@ -1589,17 +1391,8 @@ grasps:
         position: [-0.042538, 0.026785, -0.101039]
         orientation_wxyz: [0.276905355, -0.378510774, -0.672079063, 0.57302945]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 176
-    class: one_arm
-    family: rim_pinch
-    effectors:
-      - effector: right_hand
-        position: [-0.078684, -0.041949, 0.026229]
-        orientation_wxyz: [0.800180575, 0.015498547, -0.342439663, 0.492144206]
-        posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 177
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.1938, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.21, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 154
     class: one_arm
     family: rim_pinch
     effectors:
@@ -1607,44 +1400,8 @@ grasps:
         position: [0.049367, -0.197384, 0.066701]
         orientation_wxyz: [0.290057111, 0.332974733, -0.088964597, 0.892793369]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 178
-    class: one_arm
-    family: rim_pinch
-    effectors:
-      - effector: right_hand
-        position: [0.081933, 0.08197, -0.006036]
-        orientation_wxyz: [0.84156911, -0.311056477, -0.395318218, -0.196796358]
-        posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 179
-    class: one_arm
-    family: rim_pinch
-    effectors:
-      - effector: right_hand
-        position: [-0.078684, -0.041213, 0.024459]
-        orientation_wxyz: [0.7604739, -0.249416527, -0.160858592, 0.577577143]
-        posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 180
-    class: one_arm
-    family: rim_pinch
-    effectors:
-      - effector: right_hand
-        position: [0.049367, -0.137583, 0.152953]
-        orientation_wxyz: [0.383686384, 0.218609374, 0.21062633, 0.87214176]
-        posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 181
-    class: one_arm
-    family: rim_pinch
-    effectors:
-      - effector: right_hand
-        position: [0.081933, 0.035618, -0.077981]
-        orientation_wxyz: [0.691786119, -0.57133761, -0.438114732, -0.055324331]
-        posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 182
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.0295, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.805, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 155
     class: one_arm
     family: rim_pinch
     effectors:
@@ -1652,8 +1409,8 @@ grasps:
         position: [-0.078684, -0.037442, 0.024325]
         orientation_wxyz: [0.675539821, -0.429156275, -0.01354061, 0.599405951]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 183
+        fingers: {thumbMetacarpal: 0.3885, thumbProximal: -0.1745, thumbDistal: -0.2068, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2225, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 0.5, middleDistal: 0, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.15, ringDistal: 0, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 156
     class: one_arm
     family: rim_pinch
     effectors:
@@ -1661,8 +1418,8 @@ grasps:
         position: [0.049367, -0.060718, 0.183247]
         orientation_wxyz: [0.425730498, 0.117298096, 0.41908554, 0.793323396]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 184
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.3063, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.805, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 157
     class: one_arm
     family: rim_pinch
     effectors:
@@ -1670,8 +1427,8 @@ grasps:
         position: [0.081933, -0.018886, -0.102374]
         orientation_wxyz: [0.529627079, -0.72421672, -0.438234854, 0.05436463]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 185
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.2013, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.225, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 0.3, middleDistal: 0, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 158
     class: one_arm
     family: rim_pinch
     effectors:
@@ -1679,8 +1436,8 @@ grasps:
         position: [-0.078684, -0.023777, 0.023625]
         orientation_wxyz: [0.606217064, -0.522522754, 0.073465977, 0.595040833]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 186
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.1913, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.23, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 159
     class: one_arm
     family: rim_pinch
     effectors:
@@ -1688,8 +1445,8 @@ grasps:
         position: [0.049367, -0.000501, 0.182547]
         orientation_wxyz: [0.438234854, 0.05436463, 0.529627079, 0.72421672]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 187
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.057, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.805, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 160
     class: one_arm
     family: rim_pinch
     effectors:
@@ -1697,17 +1454,8 @@ grasps:
         position: [0.081933, -0.042334, -0.103074]
         orientation_wxyz: [0.41908554, -0.793323396, -0.425730498, 0.117298096]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 188
-    class: one_arm
-    family: rim_pinch
-    effectors:
-      - effector: right_hand
-        position: [-0.078684, -0.020922, 0.02156]
-        orientation_wxyz: [0.458729204, -0.655817562, 0.217859412, 0.55857687]
-        posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 189
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.2013, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.23, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 0.45, middleDistal: 0, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 161
     class: one_arm
     family: rim_pinch
     effectors:
@@ -1715,8 +1463,8 @@ grasps:
         position: [0.049367, 0.075449, 0.150054]
         orientation_wxyz: [0.438114732, -0.055324331, 0.691786119, 0.57133761]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 190
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.2263, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.805, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 162
     class: one_arm
     family: rim_pinch
     effectors:
@@ -1724,8 +1472,8 @@ grasps:
         position: [0.081933, -0.097752, -0.08088]
         orientation_wxyz: [0.21062633, -0.87214176, -0.383686384, 0.218609374]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 191
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.3238, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.245, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 0.55, middleDistal: 0, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 163
     class: one_arm
     family: rim_pinch
     effectors:
@@ -1733,8 +1481,8 @@ grasps:
         position: [-0.078684, -0.022833, 0.021553]
         orientation_wxyz: [0.216624723, -0.770456285, 0.389977875, 0.455398836]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 192
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: -0.1037, indexProximal: 0.1, indexSpread: 0, indexIntermediate: 0.015, indexDistal: 1.3963, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 164
     class: one_arm
     family: rim_pinch
     effectors:
@@ -1742,8 +1490,8 @@ grasps:
         position: [0.049367, 0.132601, 0.062025]
         orientation_wxyz: [0.395318218, -0.196796358, 0.84156911, 0.311056477]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 193
+        fingers: {thumbMetacarpal: -0.0115, thumbProximal: 0.003, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.805, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 165
     class: one_arm
     family: rim_pinch
     effectors:
@@ -1751,8 +1499,8 @@ grasps:
         position: [0.081933, -0.146752, -0.010712]
         orientation_wxyz: [0.088964597, 0.892793369, 0.290057111, -0.332974733]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 194
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.255, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.745, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 0.6, middleDistal: 0, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 0.15, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.7}
+  - id: 166
     class: one_arm
     family: rim_pinch
     effectors:
@@ -1760,8 +1508,8 @@ grasps:
         position: [-0.078684, 0.024051, 0.026229]
         orientation_wxyz: [0.800180575, 0.015498547, -0.342439663, 0.492144206]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 195
+        fingers: {thumbMetacarpal: 0.4385, thumbProximal: -0.1745, thumbDistal: 0.0282, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.0775, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 167
     class: one_arm
     family: rim_pinch
     effectors:
@@ -1769,44 +1517,8 @@ grasps:
         position: [0.049367, -0.131384, 0.066701]
         orientation_wxyz: [0.290057111, 0.332974733, -0.088964597, 0.892793369]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 196
-    class: one_arm
-    family: rim_pinch
-    effectors:
-      - effector: right_hand
-        position: [0.081933, 0.14797, -0.006036]
-        orientation_wxyz: [0.84156911, -0.311056477, -0.395318218, -0.196796358]
-        posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 197
-    class: one_arm
-    family: rim_pinch
-    effectors:
-      - effector: right_hand
-        position: [-0.078684, 0.024787, 0.024459]
-        orientation_wxyz: [0.7604739, -0.249416527, -0.160858592, 0.577577143]
-        posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 198
-    class: one_arm
-    family: rim_pinch
-    effectors:
-      - effector: right_hand
-        position: [0.049367, -0.071583, 0.152953]
-        orientation_wxyz: [0.383686384, 0.218609374, 0.21062633, 0.87214176]
-        posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 199
-    class: one_arm
-    family: rim_pinch
-    effectors:
-      - effector: right_hand
-        position: [0.081933, 0.101618, -0.077981]
-        orientation_wxyz: [0.691786119, -0.57133761, -0.438114732, -0.055324331]
-        posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 200
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: 0.063, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.805, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 0.6, middleDistal: 0, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 0.75, ringDistal: 0, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 168
     class: one_arm
     family: rim_pinch
     effectors:
@@ -1814,8 +1526,8 @@ grasps:
         position: [-0.078684, 0.028558, 0.024325]
         orientation_wxyz: [0.675539821, -0.429156275, -0.01354061, 0.599405951]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 201
+        fingers: {thumbMetacarpal: 0.3885, thumbProximal: -0.1745, thumbDistal: -0.1568, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 1.2225, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 169
     class: one_arm
     family: rim_pinch
     effectors:
@@ -1823,26 +1535,8 @@ grasps:
         position: [0.049367, 0.005282, 0.183247]
         orientation_wxyz: [0.425730498, 0.117298096, 0.41908554, 0.793323396]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 202
-    class: one_arm
-    family: rim_pinch
-    effectors:
-      - effector: right_hand
-        position: [0.081933, 0.047114, -0.102374]
-        orientation_wxyz: [0.529627079, -0.72421672, -0.438234854, 0.05436463]
-        posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 203
-    class: one_arm
-    family: rim_pinch
-    effectors:
-      - effector: right_hand
-        position: [-0.078684, 0.042223, 0.023625]
-        orientation_wxyz: [0.606217064, -0.522522754, 0.073465977, 0.595040833]
-        posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 204
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.3063, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.805, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 170
     class: one_arm
     family: rim_pinch
     effectors:
@@ -1850,26 +1544,8 @@ grasps:
         position: [0.049367, 0.065499, 0.182547]
         orientation_wxyz: [0.438234854, 0.05436463, 0.529627079, 0.72421672]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 205
-    class: one_arm
-    family: rim_pinch
-    effectors:
-      - effector: right_hand
-        position: [0.081933, 0.023666, -0.103074]
-        orientation_wxyz: [0.41908554, -0.793323396, -0.425730498, 0.117298096]
-        posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 206
-    class: one_arm
-    family: rim_pinch
-    effectors:
-      - effector: right_hand
-        position: [-0.078684, 0.045078, 0.02156]
-        orientation_wxyz: [0.458729204, -0.655817562, 0.217859412, 0.55857687]
-        posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 207
+        fingers: {thumbMetacarpal: 0.2885, thumbProximal: -0.1745, thumbDistal: 0.8682, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.805, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 171
     class: one_arm
     family: rim_pinch
     effectors:
@@ -1877,8 +1553,8 @@ grasps:
         position: [0.049367, 0.141449, 0.150054]
         orientation_wxyz: [0.438114732, -0.055324331, 0.691786119, 0.57133761]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 208
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5463, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.805, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 172
     class: one_arm
     family: rim_pinch
     effectors:
@@ -1886,17 +1562,8 @@ grasps:
         position: [0.081933, -0.031752, -0.08088]
         orientation_wxyz: [0.21062633, -0.87214176, -0.383686384, 0.218609374]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 209
-    class: one_arm
-    family: rim_pinch
-    effectors:
-      - effector: right_hand
-        position: [-0.078684, 0.043167, 0.021553]
-        orientation_wxyz: [0.216624723, -0.770456285, 0.389977875, 0.455398836]
-        posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 210
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 1.3238, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.15, indexDistal: 0.935, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 0.55, middleDistal: 0, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 0.8, ringDistal: 0, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 0.8, littleDistal: 0}
+  - id: 173
     class: one_arm
     family: rim_pinch
     effectors:
@@ -1904,13 +1571,4 @@ grasps:
         position: [0.049367, 0.198601, 0.062025]
         orientation_wxyz: [0.395318218, -0.196796358, 0.84156911, 0.311056477]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 211
-    class: one_arm
-    family: rim_pinch
-    effectors:
-      - effector: right_hand
-        position: [0.081933, -0.080752, -0.010712]
-        orientation_wxyz: [0.088964597, 0.892793369, 0.290057111, -0.332974733]
-        posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.0445, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.805, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}

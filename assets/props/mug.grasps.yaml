@@ -4,410 +4,248 @@ asset: mug.glb
 frame: object frame, Z up, X forward, origin at the bottom centre of the bounding box, metres
 poses: object_from_effector; left_hand/right_hand = that hand bone's frame (../human/human.rig.yaml), gripper = link 'tool' of ../robots/arm6/arm6.urdf
 rule: "handle pinches (5 points x 2 approaches) and body wraps (7 directions away from the handle), per hand (mirrored); gripper from above (4 rolls) and from the side (7)"
-counts: {total: 45, one_arm: 45, two_arm: 0, three_arm: 0}
+counts: {total: 27, one_arm: 27, two_arm: 0, three_arm: 0}
 grasps:
   - id: 0
     class: one_arm
     family: handle_pinch
     effectors:
       - effector: left_hand
-        position: [0.03395, 0.144334, 0.035597]
+        position: [0.03095, 0.144334, 0.040793]
         orientation_wxyz: [0.313357017, -0.755066322, -0.051921373, -0.573573361]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+        fingers: {thumbMetacarpal: 0.3385, thumbProximal: -0.1745, thumbDistal: -0.0143, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.9925, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 0.05, middleDistal: 0, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 1
     class: one_arm
     family: handle_pinch
     effectors:
       - effector: left_hand
-        position: [-0.030075, -0.016283, 0.146492]
-        orientation_wxyz: [0.886747481, -0.32366434, 0.047570303, -0.326584395]
+        position: [0.033623, 0.144334, 0.045234]
+        orientation_wxyz: [0.289241395, -0.580886352, -0.131254958, -0.749454867]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+        fingers: {thumbMetacarpal: 0.1885, thumbProximal: -0.1745, thumbDistal: 0.9082, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.99, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 2
     class: one_arm
     family: handle_pinch
     effectors:
       - effector: left_hand
-        position: [0.038819, 0.144334, 0.042234]
-        orientation_wxyz: [0.289241395, -0.580886352, -0.131254958, -0.749454867]
-        posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 3
-    class: one_arm
-    family: handle_pinch
-    effectors:
-      - effector: left_hand
-        position: [-0.072076, -0.016283, 0.106259]
-        orientation_wxyz: [0.868844393, -0.228109484, -0.183557752, -0.399226797]
-        posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 4
-    class: one_arm
-    family: handle_pinch
-    effectors:
-      - effector: left_hand
-        position: [0.039717, 0.144334, 0.050416]
+        position: [0.033717, 0.144334, 0.050416]
         orientation_wxyz: [0.245414451, -0.367119936, -0.201643736, -0.874262263]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+        fingers: {thumbMetacarpal: -0.1115, thumbProximal: -0.1745, thumbDistal: 1.1682, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.99, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 3
+    class: one_arm
+    family: body_wrap
+    effectors:
+      - effector: left_hand
+        position: [-0.135, 0.053798, 0.05]
+        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        posture: wrap_82mm
+        fingers: {thumbMetacarpal: 0.2007, thumbProximal: 0, thumbDistal: 1.3963, indexProximal: 0.0525, indexSpread: 0, indexIntermediate: 0.6625, indexDistal: 0.375, middleProximal: 0.1075, middleSpread: 0, middleIntermediate: 0.6425, middleDistal: 0.4625, ringProximal: 0.05, ringSpread: 0, ringIntermediate: 0.4394, ringDistal: 0.6025, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.0575, littleDistal: 0.5188}
+  - id: 4
+    class: one_arm
+    family: body_wrap
+    effectors:
+      - effector: left_hand
+        position: [-0.131109, -0.039454, 0.05]
+        orientation_wxyz: [0.653281482, -0.27059805, -0.653281482, -0.27059805]
+        posture: wrap_82mm
+        fingers: {thumbMetacarpal: -0.1143, thumbProximal: 0.475, thumbDistal: 1.3963, indexProximal: 0.0988, indexSpread: 0, indexIntermediate: 0.91, indexDistal: 0.19, middleProximal: 0.17, middleSpread: 0, middleIntermediate: 0.8625, middleDistal: 0.27, ringProximal: 0.0887, ringSpread: 0, ringIntermediate: 0.705, ringDistal: 0.395, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.2787, littleDistal: 0.485}
   - id: 5
     class: one_arm
-    family: handle_pinch
+    family: body_wrap
     effectors:
       - effector: left_hand
-        position: [-0.088334, -0.016283, 0.050416]
-        orientation_wxyz: [0.791730997, -0.117009343, -0.402176649, -0.444662552]
-        posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+        position: [-0.069203, -0.11, 0.05]
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        posture: wrap_82mm
+        fingers: {thumbMetacarpal: -0.1143, thumbProximal: 0.475, thumbDistal: 1.3963, indexProximal: 0.0988, indexSpread: 0, indexIntermediate: 0.91, indexDistal: 0.19, middleProximal: 0.17, middleSpread: 0, middleIntermediate: 0.8625, middleDistal: 0.27, ringProximal: 0.0887, ringSpread: 0, ringIntermediate: 0.705, ringDistal: 0.395, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.2787, littleDistal: 0.485}
   - id: 6
     class: one_arm
-    family: handle_pinch
+    family: body_wrap
     effectors:
       - effector: left_hand
-        position: [0.036403, 0.144334, 0.05795]
-        orientation_wxyz: [0.184862917, -0.128334904, -0.258290826, -0.93949013]
-        posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+        position: [0.024457, -0.116107, 0.05]
+        orientation_wxyz: [0.653281482, 0.27059805, -0.653281482, 0.27059805]
+        posture: wrap_82mm
+        fingers: {thumbMetacarpal: -0.1143, thumbProximal: 0.475, thumbDistal: 1.3963, indexProximal: 0.0988, indexSpread: 0, indexIntermediate: 0.91, indexDistal: 0.19, middleProximal: 0.17, middleSpread: 0, middleIntermediate: 0.8625, middleDistal: 0.27, ringProximal: 0.0887, ringSpread: 0, ringIntermediate: 0.705, ringDistal: 0.395, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.2775, littleDistal: 0.4875}
   - id: 7
     class: one_arm
-    family: handle_pinch
+    family: body_wrap
     effectors:
       - effector: left_hand
-        position: [-0.074492, -0.016283, -0.006075]
-        orientation_wxyz: [0.660662441, 0.002064791, -0.593387873, -0.45979529]
-        posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+        position: [0.095, -0.054203, 0.05]
+        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+        posture: wrap_82mm
+        fingers: {thumbMetacarpal: -0.1143, thumbProximal: 0.475, thumbDistal: 1.3963, indexProximal: 0.0988, indexSpread: 0, indexIntermediate: 0.91, indexDistal: 0.19, middleProximal: 0.17, middleSpread: 0, middleIntermediate: 0.8625, middleDistal: 0.27, ringProximal: 0.0887, ringSpread: 0, ringIntermediate: 0.705, ringDistal: 0.395, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.2787, littleDistal: 0.485}
   - id: 8
     class: one_arm
-    family: handle_pinch
+    family: body_wrap
     effectors:
       - effector: left_hand
-        position: [0.029766, 0.144334, 0.062819]
-        orientation_wxyz: [0.111713281, 0.11919594, -0.297335823, -0.940693297]
-        posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+        position: [0.104351, 0.022071, 0.05]
+        orientation_wxyz: [0.27059805, 0.653281482, -0.27059805, 0.653281482]
+        posture: wrap_82mm
+        fingers: {thumbMetacarpal: -0.0068, thumbProximal: 0.39, thumbDistal: 0.55, indexProximal: 0.6275, indexSpread: 0, indexIntermediate: 0.195, indexDistal: 0.6994, middleProximal: 0.6588, middleSpread: 0, middleIntermediate: 0.1994, middleDistal: 0.735, ringProximal: 0.5738, ringSpread: 0, ringIntermediate: 0.135, ringDistal: 0.725, littleProximal: 0.4575, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.41}
   - id: 9
     class: one_arm
     family: handle_pinch
     effectors:
-      - effector: left_hand
-        position: [-0.034259, -0.016283, -0.048076]
-        orientation_wxyz: [0.484570831, 0.120998212, -0.744160694, -0.443593738]
+      - effector: right_hand
+        position: [0.03095, -0.144334, 0.040793]
+        orientation_wxyz: [0.313357017, 0.755066322, -0.051921373, 0.573573361]
         posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+        fingers: {thumbMetacarpal: 0.3385, thumbProximal: -0.1745, thumbDistal: -0.0143, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.9925, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 0.05, middleDistal: 0, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 10
     class: one_arm
-    family: body_wrap
+    family: handle_pinch
     effectors:
-      - effector: left_hand
-        position: [-0.009343, 0.076368, 0.05]
-        orientation_wxyz: [0.27059805, -0.653281482, -0.27059805, -0.653281482]
-        posture: wrap_82mm
-        fingers: {thumbMetacarpal: 0.639, thumbProximal: 0.2195, thumbDistal: 0.2439, indexProximal: 0.4708, indexSpread: 0, indexIntermediate: 0.736, indexDistal: 0.4785, middleProximal: 0.4914, middleSpread: 0, middleIntermediate: 0.7764, middleDistal: 0.4974, ringProximal: 0.4513, ringSpread: 0, ringIntermediate: 0.7286, ringDistal: 0.4816, littleProximal: 0.3589, littleSpread: 0, littleIntermediate: 0.5776, littleDistal: 0.4162}
+      - effector: right_hand
+        position: [0.033623, -0.144334, 0.045234]
+        orientation_wxyz: [0.289241395, 0.580886352, -0.131254958, 0.749454867]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.1885, thumbProximal: -0.1745, thumbDistal: 0.9082, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.99, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 11
     class: one_arm
-    family: body_wrap
+    family: handle_pinch
     effectors:
-      - effector: left_hand
-        position: [-0.065, 0.058, 0.05]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
-        posture: wrap_82mm
-        fingers: {thumbMetacarpal: 0.639, thumbProximal: 0.2195, thumbDistal: 0.2439, indexProximal: 0.4708, indexSpread: 0, indexIntermediate: 0.736, indexDistal: 0.4785, middleProximal: 0.4914, middleSpread: 0, middleIntermediate: 0.7764, middleDistal: 0.4974, ringProximal: 0.4513, ringSpread: 0, ringIntermediate: 0.7286, ringDistal: 0.4816, littleProximal: 0.3589, littleSpread: 0, littleIntermediate: 0.5776, littleDistal: 0.4162}
+      - effector: right_hand
+        position: [0.033717, -0.144334, 0.050416]
+        orientation_wxyz: [0.245414451, 0.367119936, -0.201643736, 0.874262263]
+        posture: pinch
+        fingers: {thumbMetacarpal: -0.1115, thumbProximal: -0.1745, thumbDistal: 1.1682, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.99, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 12
     class: one_arm
     family: body_wrap
     effectors:
-      - effector: left_hand
-        position: [-0.091368, 0.005657, 0.05]
-        orientation_wxyz: [0.653281482, -0.27059805, -0.653281482, -0.27059805]
+      - effector: right_hand
+        position: [-0.135, -0.053798, 0.05]
+        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
         posture: wrap_82mm
-        fingers: {thumbMetacarpal: 0.639, thumbProximal: 0.2195, thumbDistal: 0.2439, indexProximal: 0.4708, indexSpread: 0, indexIntermediate: 0.736, indexDistal: 0.4785, middleProximal: 0.4914, middleSpread: 0, middleIntermediate: 0.7764, middleDistal: 0.4974, ringProximal: 0.4513, ringSpread: 0, ringIntermediate: 0.7286, ringDistal: 0.4816, littleProximal: 0.3589, littleSpread: 0, littleIntermediate: 0.5776, littleDistal: 0.4162}
+        fingers: {thumbMetacarpal: 0.2007, thumbProximal: 0, thumbDistal: 1.3963, indexProximal: 0.0525, indexSpread: 0, indexIntermediate: 0.6625, indexDistal: 0.375, middleProximal: 0.1075, middleSpread: 0, middleIntermediate: 0.6425, middleDistal: 0.4625, ringProximal: 0.05, ringSpread: 0, ringIntermediate: 0.4394, ringDistal: 0.6025, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.0575, littleDistal: 0.5188}
   - id: 13
     class: one_arm
     family: body_wrap
     effectors:
-      - effector: left_hand
-        position: [-0.073, -0.05, 0.05]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+      - effector: right_hand
+        position: [-0.131109, 0.039454, 0.05]
+        orientation_wxyz: [0.653281482, 0.27059805, -0.653281482, 0.27059805]
         posture: wrap_82mm
-        fingers: {thumbMetacarpal: 0.639, thumbProximal: 0.2195, thumbDistal: 0.2439, indexProximal: 0.4708, indexSpread: 0, indexIntermediate: 0.736, indexDistal: 0.4785, middleProximal: 0.4914, middleSpread: 0, middleIntermediate: 0.7764, middleDistal: 0.4974, ringProximal: 0.4513, ringSpread: 0, ringIntermediate: 0.7286, ringDistal: 0.4816, littleProximal: 0.3589, littleSpread: 0, littleIntermediate: 0.5776, littleDistal: 0.4162}
+        fingers: {thumbMetacarpal: -0.1143, thumbProximal: 0.475, thumbDistal: 1.3963, indexProximal: 0.0988, indexSpread: 0, indexIntermediate: 0.91, indexDistal: 0.19, middleProximal: 0.17, middleSpread: 0, middleIntermediate: 0.8625, middleDistal: 0.27, ringProximal: 0.0887, ringSpread: 0, ringIntermediate: 0.705, ringDistal: 0.395, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.2787, littleDistal: 0.485}
   - id: 14
     class: one_arm
     family: body_wrap
     effectors:
-      - effector: left_hand
-        position: [-0.020657, -0.076368, 0.05]
-        orientation_wxyz: [0.653281482, 0.27059805, -0.653281482, 0.27059805]
+      - effector: right_hand
+        position: [-0.069203, 0.11, 0.05]
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
         posture: wrap_82mm
-        fingers: {thumbMetacarpal: 0.639, thumbProximal: 0.2195, thumbDistal: 0.2439, indexProximal: 0.4708, indexSpread: 0, indexIntermediate: 0.736, indexDistal: 0.4785, middleProximal: 0.4914, middleSpread: 0, middleIntermediate: 0.7764, middleDistal: 0.4974, ringProximal: 0.4513, ringSpread: 0, ringIntermediate: 0.7286, ringDistal: 0.4816, littleProximal: 0.3589, littleSpread: 0, littleIntermediate: 0.5776, littleDistal: 0.4162}
+        fingers: {thumbMetacarpal: -0.1143, thumbProximal: 0.475, thumbDistal: 1.3963, indexProximal: 0.0988, indexSpread: 0, indexIntermediate: 0.91, indexDistal: 0.19, middleProximal: 0.17, middleSpread: 0, middleIntermediate: 0.8625, middleDistal: 0.27, ringProximal: 0.0887, ringSpread: 0, ringIntermediate: 0.705, ringDistal: 0.395, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.2787, littleDistal: 0.485}
   - id: 15
     class: one_arm
     family: body_wrap
     effectors:
-      - effector: left_hand
-        position: [0.035, -0.058, 0.05]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
+      - effector: right_hand
+        position: [0.024457, 0.116107, 0.05]
+        orientation_wxyz: [0.653281482, -0.27059805, -0.653281482, -0.27059805]
         posture: wrap_82mm
-        fingers: {thumbMetacarpal: 0.639, thumbProximal: 0.2195, thumbDistal: 0.2439, indexProximal: 0.4708, indexSpread: 0, indexIntermediate: 0.736, indexDistal: 0.4785, middleProximal: 0.4914, middleSpread: 0, middleIntermediate: 0.7764, middleDistal: 0.4974, ringProximal: 0.4513, ringSpread: 0, ringIntermediate: 0.7286, ringDistal: 0.4816, littleProximal: 0.3589, littleSpread: 0, littleIntermediate: 0.5776, littleDistal: 0.4162}
+        fingers: {thumbMetacarpal: -0.1143, thumbProximal: 0.475, thumbDistal: 1.3963, indexProximal: 0.0988, indexSpread: 0, indexIntermediate: 0.91, indexDistal: 0.19, middleProximal: 0.17, middleSpread: 0, middleIntermediate: 0.8625, middleDistal: 0.27, ringProximal: 0.0887, ringSpread: 0, ringIntermediate: 0.705, ringDistal: 0.395, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.2775, littleDistal: 0.4875}
   - id: 16
     class: one_arm
     family: body_wrap
     effectors:
-      - effector: left_hand
-        position: [0.061368, -0.005657, 0.05]
-        orientation_wxyz: [0.27059805, 0.653281482, -0.27059805, 0.653281482]
-        posture: wrap_82mm
-        fingers: {thumbMetacarpal: 0.639, thumbProximal: 0.2195, thumbDistal: 0.2439, indexProximal: 0.4708, indexSpread: 0, indexIntermediate: 0.736, indexDistal: 0.4785, middleProximal: 0.4914, middleSpread: 0, middleIntermediate: 0.7764, middleDistal: 0.4974, ringProximal: 0.4513, ringSpread: 0, ringIntermediate: 0.7286, ringDistal: 0.4816, littleProximal: 0.3589, littleSpread: 0, littleIntermediate: 0.5776, littleDistal: 0.4162}
-  - id: 17
-    class: one_arm
-    family: handle_pinch
-    effectors:
       - effector: right_hand
-        position: [0.03395, -0.144334, 0.035597]
-        orientation_wxyz: [0.313357017, 0.755066322, -0.051921373, 0.573573361]
-        posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 18
-    class: one_arm
-    family: handle_pinch
-    effectors:
-      - effector: right_hand
-        position: [-0.030075, 0.016283, 0.146492]
-        orientation_wxyz: [0.886747481, 0.32366434, 0.047570303, 0.326584395]
-        posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 19
-    class: one_arm
-    family: handle_pinch
-    effectors:
-      - effector: right_hand
-        position: [0.038819, -0.144334, 0.042234]
-        orientation_wxyz: [0.289241395, 0.580886352, -0.131254958, 0.749454867]
-        posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 20
-    class: one_arm
-    family: handle_pinch
-    effectors:
-      - effector: right_hand
-        position: [-0.072076, 0.016283, 0.106259]
-        orientation_wxyz: [0.868844393, 0.228109484, -0.183557752, 0.399226797]
-        posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 21
-    class: one_arm
-    family: handle_pinch
-    effectors:
-      - effector: right_hand
-        position: [0.039717, -0.144334, 0.050416]
-        orientation_wxyz: [0.245414451, 0.367119936, -0.201643736, 0.874262263]
-        posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 22
-    class: one_arm
-    family: handle_pinch
-    effectors:
-      - effector: right_hand
-        position: [-0.088334, 0.016283, 0.050416]
-        orientation_wxyz: [0.791730997, 0.117009343, -0.402176649, 0.444662552]
-        posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 23
-    class: one_arm
-    family: handle_pinch
-    effectors:
-      - effector: right_hand
-        position: [0.036403, -0.144334, 0.05795]
-        orientation_wxyz: [0.184862917, 0.128334904, -0.258290826, 0.93949013]
-        posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 24
-    class: one_arm
-    family: handle_pinch
-    effectors:
-      - effector: right_hand
-        position: [-0.074492, 0.016283, -0.006075]
-        orientation_wxyz: [0.660662441, -0.002064791, -0.593387873, 0.45979529]
-        posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 25
-    class: one_arm
-    family: handle_pinch
-    effectors:
-      - effector: right_hand
-        position: [0.029766, -0.144334, 0.062819]
-        orientation_wxyz: [0.111713281, -0.11919594, -0.297335823, 0.940693297]
-        posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 26
-    class: one_arm
-    family: handle_pinch
-    effectors:
-      - effector: right_hand
-        position: [-0.034259, 0.016283, -0.048076]
-        orientation_wxyz: [0.484570831, -0.120998212, -0.744160694, 0.443593738]
-        posture: pinch
-        fingers: {thumbMetacarpal: 0.8885, thumbProximal: -0.1745, thumbDistal: 1.3963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.8, indexDistal: 0.45, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
-  - id: 27
-    class: one_arm
-    family: body_wrap
-    effectors:
-      - effector: right_hand
-        position: [-0.009343, -0.076368, 0.05]
-        orientation_wxyz: [0.27059805, 0.653281482, -0.27059805, 0.653281482]
-        posture: wrap_82mm
-        fingers: {thumbMetacarpal: 0.639, thumbProximal: 0.2195, thumbDistal: 0.2439, indexProximal: 0.4708, indexSpread: 0, indexIntermediate: 0.736, indexDistal: 0.4785, middleProximal: 0.4914, middleSpread: 0, middleIntermediate: 0.7764, middleDistal: 0.4974, ringProximal: 0.4513, ringSpread: 0, ringIntermediate: 0.7286, ringDistal: 0.4816, littleProximal: 0.3589, littleSpread: 0, littleIntermediate: 0.5776, littleDistal: 0.4162}
-  - id: 28
-    class: one_arm
-    family: body_wrap
-    effectors:
-      - effector: right_hand
-        position: [-0.065, -0.058, 0.05]
-        orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
-        posture: wrap_82mm
-        fingers: {thumbMetacarpal: 0.639, thumbProximal: 0.2195, thumbDistal: 0.2439, indexProximal: 0.4708, indexSpread: 0, indexIntermediate: 0.736, indexDistal: 0.4785, middleProximal: 0.4914, middleSpread: 0, middleIntermediate: 0.7764, middleDistal: 0.4974, ringProximal: 0.4513, ringSpread: 0, ringIntermediate: 0.7286, ringDistal: 0.4816, littleProximal: 0.3589, littleSpread: 0, littleIntermediate: 0.5776, littleDistal: 0.4162}
-  - id: 29
-    class: one_arm
-    family: body_wrap
-    effectors:
-      - effector: right_hand
-        position: [-0.091368, -0.005657, 0.05]
-        orientation_wxyz: [0.653281482, 0.27059805, -0.653281482, 0.27059805]
-        posture: wrap_82mm
-        fingers: {thumbMetacarpal: 0.639, thumbProximal: 0.2195, thumbDistal: 0.2439, indexProximal: 0.4708, indexSpread: 0, indexIntermediate: 0.736, indexDistal: 0.4785, middleProximal: 0.4914, middleSpread: 0, middleIntermediate: 0.7764, middleDistal: 0.4974, ringProximal: 0.4513, ringSpread: 0, ringIntermediate: 0.7286, ringDistal: 0.4816, littleProximal: 0.3589, littleSpread: 0, littleIntermediate: 0.5776, littleDistal: 0.4162}
-  - id: 30
-    class: one_arm
-    family: body_wrap
-    effectors:
-      - effector: right_hand
-        position: [-0.073, 0.05, 0.05]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: wrap_82mm
-        fingers: {thumbMetacarpal: 0.639, thumbProximal: 0.2195, thumbDistal: 0.2439, indexProximal: 0.4708, indexSpread: 0, indexIntermediate: 0.736, indexDistal: 0.4785, middleProximal: 0.4914, middleSpread: 0, middleIntermediate: 0.7764, middleDistal: 0.4974, ringProximal: 0.4513, ringSpread: 0, ringIntermediate: 0.7286, ringDistal: 0.4816, littleProximal: 0.3589, littleSpread: 0, littleIntermediate: 0.5776, littleDistal: 0.4162}
-  - id: 31
-    class: one_arm
-    family: body_wrap
-    effectors:
-      - effector: right_hand
-        position: [-0.020657, 0.076368, 0.05]
-        orientation_wxyz: [0.653281482, -0.27059805, -0.653281482, -0.27059805]
-        posture: wrap_82mm
-        fingers: {thumbMetacarpal: 0.639, thumbProximal: 0.2195, thumbDistal: 0.2439, indexProximal: 0.4708, indexSpread: 0, indexIntermediate: 0.736, indexDistal: 0.4785, middleProximal: 0.4914, middleSpread: 0, middleIntermediate: 0.7764, middleDistal: 0.4974, ringProximal: 0.4513, ringSpread: 0, ringIntermediate: 0.7286, ringDistal: 0.4816, littleProximal: 0.3589, littleSpread: 0, littleIntermediate: 0.5776, littleDistal: 0.4162}
-  - id: 32
-    class: one_arm
-    family: body_wrap
-    effectors:
-      - effector: right_hand
-        position: [0.035, 0.058, 0.05]
+        position: [0.095, 0.054203, 0.05]
         orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
         posture: wrap_82mm
-        fingers: {thumbMetacarpal: 0.639, thumbProximal: 0.2195, thumbDistal: 0.2439, indexProximal: 0.4708, indexSpread: 0, indexIntermediate: 0.736, indexDistal: 0.4785, middleProximal: 0.4914, middleSpread: 0, middleIntermediate: 0.7764, middleDistal: 0.4974, ringProximal: 0.4513, ringSpread: 0, ringIntermediate: 0.7286, ringDistal: 0.4816, littleProximal: 0.3589, littleSpread: 0, littleIntermediate: 0.5776, littleDistal: 0.4162}
-  - id: 33
+        fingers: {thumbMetacarpal: -0.1143, thumbProximal: 0.475, thumbDistal: 1.3963, indexProximal: 0.0988, indexSpread: 0, indexIntermediate: 0.91, indexDistal: 0.19, middleProximal: 0.17, middleSpread: 0, middleIntermediate: 0.8625, middleDistal: 0.27, ringProximal: 0.0887, ringSpread: 0, ringIntermediate: 0.705, ringDistal: 0.395, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.2787, littleDistal: 0.485}
+  - id: 17
     class: one_arm
     family: body_wrap
     effectors:
       - effector: right_hand
-        position: [0.061368, 0.005657, 0.05]
+        position: [0.104351, -0.022071, 0.05]
         orientation_wxyz: [0.27059805, -0.653281482, -0.27059805, -0.653281482]
         posture: wrap_82mm
-        fingers: {thumbMetacarpal: 0.639, thumbProximal: 0.2195, thumbDistal: 0.2439, indexProximal: 0.4708, indexSpread: 0, indexIntermediate: 0.736, indexDistal: 0.4785, middleProximal: 0.4914, middleSpread: 0, middleIntermediate: 0.7764, middleDistal: 0.4974, ringProximal: 0.4513, ringSpread: 0, ringIntermediate: 0.7286, ringDistal: 0.4816, littleProximal: 0.3589, littleSpread: 0, littleIntermediate: 0.5776, littleDistal: 0.4162}
-  - id: 34
+        fingers: {thumbMetacarpal: -0.0068, thumbProximal: 0.39, thumbDistal: 0.55, indexProximal: 0.6275, indexSpread: 0, indexIntermediate: 0.195, indexDistal: 0.6994, middleProximal: 0.6588, middleSpread: 0, middleIntermediate: 0.1994, middleDistal: 0.735, ringProximal: 0.5738, ringSpread: 0, ringIntermediate: 0.135, ringDistal: 0.725, littleProximal: 0.4575, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.41}
+  - id: 18
     class: one_arm
     family: gripper_top
     effectors:
       - effector: gripper
         position: [-0.015, 0, 0.06]
         orientation_wxyz: [0, 1, 0, 0]
-        posture: closed_on_41mm
-        fingers: {finger1_joint: -0.0534, finger2_joint: -0.0534, finger3_joint: -0.0534}
-  - id: 35
+        posture: closed_-0.25rad
+        fingers: {finger1_joint: -0.4612, finger2_joint: -0.1387, finger3_joint: -0.1387}
+  - id: 19
     class: one_arm
     family: gripper_top
     effectors:
       - effector: gripper
         position: [-0.015, 0, 0.06]
         orientation_wxyz: [0, 0.965925826, 0.258819045, 0]
-        posture: closed_on_41mm
-        fingers: {finger1_joint: -0.0534, finger2_joint: -0.0534, finger3_joint: -0.0534}
-  - id: 36
+        posture: closed_-0.14rad
+        fingers: {finger1_joint: -0.1387, finger2_joint: -0.1412, finger3_joint: -0.1387}
+  - id: 20
     class: one_arm
     family: gripper_top
     effectors:
       - effector: gripper
         position: [-0.015, 0, 0.06]
         orientation_wxyz: [0, 0.866025404, 0.5, 0]
-        posture: closed_on_41mm
-        fingers: {finger1_joint: -0.0534, finger2_joint: -0.0534, finger3_joint: -0.0534}
-  - id: 37
+        posture: closed_-0.14rad
+        fingers: {finger1_joint: -0.1387, finger2_joint: -0.1387, finger3_joint: -0.1412}
+  - id: 21
     class: one_arm
     family: gripper_top
     effectors:
       - effector: gripper
         position: [-0.015, 0, 0.06]
         orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_on_41mm
-        fingers: {finger1_joint: -0.0534, finger2_joint: -0.0534, finger3_joint: -0.0534}
-  - id: 38
-    class: one_arm
-    family: gripper_side
-    effectors:
-      - effector: gripper
-        position: [-0.015, 0, 0.05]
-        orientation_wxyz: [0.653281482, 0.27059805, -0.653281482, 0.27059805]
-        posture: closed_on_12mm
-        fingers: {finger1_joint: 0.3398, finger2_joint: 0.3398, finger3_joint: 0.3398}
-  - id: 39
+        posture: closed_-0.14rad
+        fingers: {finger1_joint: -0.1412, finger2_joint: -0.1387, finger3_joint: -0.1387}
+  - id: 22
     class: one_arm
     family: gripper_side
     effectors:
       - effector: gripper
         position: [-0.015, 0, 0.05]
         orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
-        posture: closed_on_12mm
-        fingers: {finger1_joint: 0.3398, finger2_joint: 0.3398, finger3_joint: 0.3398}
-  - id: 40
+        posture: closed_-0.36rad
+        fingers: {finger1_joint: -0.3825, finger2_joint: -0.2637, finger3_joint: -0.435}
+  - id: 23
     class: one_arm
     family: gripper_side
     effectors:
       - effector: gripper
         position: [-0.015, 0, 0.05]
         orientation_wxyz: [0.27059805, 0.653281482, -0.27059805, 0.653281482]
-        posture: closed_on_12mm
-        fingers: {finger1_joint: 0.3398, finger2_joint: 0.3398, finger3_joint: 0.3398}
-  - id: 41
+        posture: closed_-0.3rad
+        fingers: {finger1_joint: -0.3825, finger2_joint: -0.2637, finger3_joint: -0.2637}
+  - id: 24
     class: one_arm
     family: gripper_side
     effectors:
       - effector: gripper
         position: [-0.015, 0, 0.05]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_on_12mm
-        fingers: {finger1_joint: 0.3398, finger2_joint: 0.3398, finger3_joint: 0.3398}
-  - id: 42
+        posture: closed_-0.3rad
+        fingers: {finger1_joint: -0.3825, finger2_joint: -0.2637, finger3_joint: -0.2637}
+  - id: 25
     class: one_arm
     family: gripper_side
     effectors:
       - effector: gripper
         position: [-0.015, 0, 0.05]
         orientation_wxyz: [0.27059805, -0.653281482, -0.27059805, -0.653281482]
-        posture: closed_on_12mm
-        fingers: {finger1_joint: 0.3398, finger2_joint: 0.3398, finger3_joint: 0.3398}
-  - id: 43
+        posture: closed_-0.3rad
+        fingers: {finger1_joint: -0.3825, finger2_joint: -0.2637, finger3_joint: -0.2637}
+  - id: 26
     class: one_arm
     family: gripper_side
     effectors:
       - effector: gripper
         position: [-0.015, 0, 0.05]
         orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
-        posture: closed_on_12mm
-        fingers: {finger1_joint: 0.3398, finger2_joint: 0.3398, finger3_joint: 0.3398}
-  - id: 44
-    class: one_arm
-    family: gripper_side
-    effectors:
-      - effector: gripper
-        position: [-0.015, 0, 0.05]
-        orientation_wxyz: [0.653281482, -0.27059805, -0.653281482, -0.27059805]
-        posture: closed_on_12mm
-        fingers: {finger1_joint: 0.3398, finger2_joint: 0.3398, finger3_joint: 0.3398}
+        posture: closed_-0.36rad
+        fingers: {finger1_joint: -0.3825, finger2_joint: -0.435, finger3_joint: -0.2637}

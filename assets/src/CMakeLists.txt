@@ -4,7 +4,7 @@
 pkg_check_modules(ASSIMP_GEN REQUIRED IMPORTED_TARGET assimp)
 file(GLOB INTENT_ASSET_GEN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(make_assets ${INTENT_ASSET_GEN_SOURCES})
-target_link_libraries(make_assets PRIVATE Eigen3::Eigen PkgConfig::ASSIMP_GEN)
+target_link_libraries(make_assets PRIVATE Eigen3::Eigen PkgConfig::ASSIMP_GEN intent_planner)
 
 if(INTENT_TESTS)
   # Reproducibility: regenerating into a scratch folder gives the committed bytes.

@@ -1,9 +1,18 @@
 #include "assets/src/grasps.hpp"
 
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#include <algorithm>
+#include <assimp/Importer.hpp>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <numbers>
+#include <optional>
+#include <set>
 #include <sstream>
 
+#include "assets/src/effectors.hpp"
 #include "assets/src/human.hpp"
 #include "assets/src/props.hpp"
 #include "assets/src/robot.hpp"
@@ -41,43 +50,245 @@ Matrix3d alignHand(const HandContact& hc, const Vector3d& finger_o, const Vector
   return bo * bh.transpose();
 }
 
-// A hand pressing its palm on a surface point `c` with outward surface normal `n`, thumb `t`.
-EffectorGrasp palmGrasp(const Skeleton& sk, Side side, const Vector3d& c, const Vector3d& n,
-                        const Vector3d& thumb, const std::string& posture_name,
-                        const HandPosture& posture) {
-  const HandContact hc = handContact(sk, side);
-  const Vector3d palm_o = -n;  // the palm faces into the object
-  // Left hand: thumb = palm_normal x finger; right hand: thumb = finger x palm_normal.
-  const Vector3d finger_o = side == Side::kLeft ? thumb.cross(palm_o) : palm_o.cross(thumb);
+// ---- Making grasps physically (docs/grasp-sets.md "Closing") ----
+// Every grasp is made on the prop's own mesh (read back from the .glb just written) with the
+// effector models of effectors.hpp: the hand or gripper is placed, pushed along its approach
+// until it first touches, and its fingers close joint by joint until they touch. A grasp is
+// kept only if the physical check passes (kTolerance_m, the 1 mm).
+constexpr double kTolerance_m = 0.001;
+
+struct Tools {
+  const Skeleton& sk;
+  const planner::ContactObject& object;
+  planner::EffectorModel left, right, gripper;
+  std::map<std::string, int>* rejected;  // by family
+};
+
+const planner::EffectorModel& modelOf(const Tools& t, const std::string& effector) {
+  return effector == "left_hand" ? t.left : effector == "right_hand" ? t.right : t.gripper;
+}
+
+std::string sidePrefix(const std::string& effector) {
+  return effector == "left_hand" ? "left" : "right";
+}
+
+// The contact pads of a posture: thumb and index tips for a pinch, the palm for a palm grasp,
+// every phalanx of the four fingers for a wrap, the three fingers of the gripper.
+}  // namespace
+
+std::set<std::string> graspPads(const EffectorGrasp& g) {
+  if (g.effector == "gripper") return {"finger1", "finger2", "finger3"};
+  const std::string s = sidePrefix(g.effector);
+  if (g.posture == "pinch") return {s + "ThumbDistal", s + "IndexDistal"};
+  if (g.posture == "palm") return {s + "Hand"};
+  std::set<std::string> out;
+  for (const char* f : {"Index", "Middle", "Ring", "Little"})
+    for (const char* seg : {"Proximal", "Intermediate", "Distal"}) out.insert(s + f + seg);
+  return out;
+}
+
+namespace {
+
+// The physical check of a whole grasp (every effector at once).
+bool holds(const Tools& t, const Grasp& g) {
+  std::vector<planner::GraspBody> bodies;
+  std::vector<std::pair<int, int>> opposing;
+  std::vector<int> palms;
+  for (const EffectorGrasp& e : g.effectors) {
+    const auto& model = modelOf(t, e.effector);
+    const int first = static_cast<int>(bodies.size());
+    const auto b = planner::effectorBodies(model, e.fingers, e.object_from_effector, graspPads(e));
+    auto index = [&](const std::string& name) {
+      for (std::size_t i = 0; i < b.size(); ++i)
+        if (b[i].name == name) return first + static_cast<int>(i);
+      return -1;
+    };
+    bodies.insert(bodies.end(), b.begin(), b.end());
+    if (e.effector == "gripper") {
+      const int f1 = index("finger1"), f2 = index("finger2"), f3 = index("finger3");
+      opposing.insert(opposing.end(), {{f1, f2}, {f1, f3}, {f2, f3}});
+    } else {
+      const std::string s = sidePrefix(e.effector);
+      if (e.posture == "pinch")
+        opposing.push_back({index(s + "ThumbDistal"), index(s + "IndexDistal")});
+      palms.push_back(index(s + "Hand"));
+    }
+  }
+  if (palms.size() == 2) opposing.push_back({palms[0], palms[1]});
+  const auto verdict = planner::judgeGraspContacts(
+      planner::checkGraspContacts(t.object, bodies, opposing), kTolerance_m);
+  if (!verdict.ok && std::getenv("MAKE_ASSETS_GRASP_DEBUG") &&
+      (*t.rejected)[g.family] < 3) {  // why the first few of a family fail
+    std::fprintf(stderr, "%s:", g.family.c_str());
+    for (const auto& p : verdict.problems) std::fprintf(stderr, " [%s]", p.c_str());
+    std::fprintf(stderr, "\n");
+  }
+  if (!verdict.ok) ++(*t.rejected)[g.family];
+  return verdict.ok;
+}
+
+HandPosture zeroPosture() {
+  HandPosture p;
+  for (const auto& k : handPostureKeys()) p[k] = 0.0;
+  return p;
+}
+
+// Pushes the effector along `dir` until any link touches; false if it never does (within 15 cm)
+// or starts inside.
+bool pushOn(const Tools& t, EffectorGrasp& g, const Vector3d& dir) {
+  const auto& model = modelOf(t, g.effector);
+  std::vector<int> all(model.links.size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+  const double s =
+      planner::pushUntilContact(t.object, model, g.fingers, g.object_from_effector, dir, 0.15, all);
+  if (s < 0) return false;
+  g.object_from_effector.pretranslate(s * dir);
+  return true;
+}
+
+// Closes the given DOFs in order, each from its current value towards `target` until a link it
+// moves touches.
+void closeDofs(const Tools& t, EffectorGrasp& g, const std::vector<std::string>& keys,
+               const std::map<std::string, double>& target) {
+  const auto& model = modelOf(t, g.effector);
+  for (const auto& k : keys)
+    planner::closeUntilContact(t.object, model, g.fingers, g.object_from_effector, k, target.at(k));
+}
+
+// Curls each finger onto the object: knuckle, then middle joint, then last joint, each until a
+// link it moves touches (or its limit).
+void curlFingers(const Tools& t, EffectorGrasp& g, const std::vector<std::string>& fingers) {
+  const auto& model = modelOf(t, g.effector);
+  for (const auto& f : fingers)
+    for (const char* seg : {"Proximal", "Intermediate", "Distal"}) {
+      const std::string k = f + seg;
+      closeDofs(t, g, {k}, {{k, model.limits(k).second}});
+    }
+}
+
+// A palm grasp on a flat face: centre c, outward normal n, thumb direction `thumb`. The fingers
+// start straight and the thumb lifted (its metacarpal at its extension limit); the hand is
+// rolled about the finger axis (the thenar stands 10 mm proud of the palm) in 1 degree steps
+// until, pushed onto the face, the palm touches; then the fingers curl until they touch.
+std::optional<EffectorGrasp> palmOnFace(const Tools& t, Side side, const Vector3d& c,
+                                        const Vector3d& n, const Vector3d& thumb) {
+  const HandContact hc = handContact(t.sk, side);
+  const Vector3d palm_o = -n;
+  const Vector3d finger_o =
+      (side == Side::kLeft ? thumb.cross(palm_o) : palm_o.cross(thumb)).normalized();
+  EffectorGrasp base;
+  base.effector = side == Side::kLeft ? "left_hand" : "right_hand";
+  base.posture = "palm";
+  base.fingers = zeroPosture();
+  const auto& model = modelOf(t, base.effector);
+  base.fingers["thumbMetacarpal"] = model.limits("thumbMetacarpal").first;
+  const std::string s = sidePrefix(base.effector);
+  const int hand_link = model.find(s + "Hand");
+  for (int step = 0; step <= 40; ++step) {
+    const double roll = (step % 2 ? -1.0 : 1.0) * ((step + 1) / 2) * kDeg;
+    EffectorGrasp g = base;
+    g.object_from_effector = Isometry3d::Identity();
+    g.object_from_effector.linear() =
+        Eigen::AngleAxisd(roll, finger_o) * alignHand(hc, finger_o, palm_o);
+    g.object_from_effector.translation() =
+        c + 0.04 * n - g.object_from_effector.linear() * hc.palm_point;
+    if (!pushOn(t, g, -n)) continue;
+    const double palm = planner::linksSignedDistance(t.object, model, g.fingers,
+                                                     g.object_from_effector, {hand_link});
+    if (palm > kTolerance_m) continue;
+    curlFingers(t, g, {"index", "middle", "ring", "little"});
+    return g;
+  }
+  return std::nullopt;
+}
+
+// A power wrap round a cylinder (axis point `c`, radius R) from the radial direction `radial`,
+// thumb along `thumb` (the axis, either way), the cylinder under the palm `along` metres past
+// the palm centre towards the fingers: pushed on, then the fingers curl joint by joint and the
+// thumb closes until each touches.
+std::optional<EffectorGrasp> wrapCylinder(const Tools& t, Side side, const Vector3d& c, double R,
+                                          const Vector3d& radial, const Vector3d& thumb,
+                                          double along, const std::string& posture_name) {
+  const HandContact hc = handContact(t.sk, side);
+  const Vector3d palm_o = -radial;
+  const Vector3d finger_o =
+      (side == Side::kLeft ? thumb.cross(palm_o) : palm_o.cross(thumb)).normalized();
   EffectorGrasp g;
   g.effector = side == Side::kLeft ? "left_hand" : "right_hand";
-  g.object_from_effector = Isometry3d::Identity();
-  g.object_from_effector.linear() = alignHand(hc, finger_o.normalized(), palm_o);
-  g.object_from_effector.translation() = c - g.object_from_effector.linear() * hc.palm_point;
   g.posture = posture_name;
-  g.fingers = posture;
+  g.fingers = zeroPosture();
+  const auto& model = modelOf(t, g.effector);
+  g.fingers["thumbMetacarpal"] = model.limits("thumbMetacarpal").first;  // thumb lifted
+  g.object_from_effector = Isometry3d::Identity();
+  g.object_from_effector.linear() = alignHand(hc, finger_o, palm_o);
+  const Vector3d surface = c + R * radial;
+  g.object_from_effector.translation() =
+      surface + 0.05 * radial - g.object_from_effector.linear() * hc.palm_point - along * finger_o;
+  if (!pushOn(t, g, -radial)) return std::nullopt;
+  curlFingers(t, g, {"index", "middle", "ring", "little"});
+  closeDofs(t, g, {"thumbMetacarpal", "thumbProximal", "thumbDistal"},
+            {{"thumbMetacarpal", model.limits("thumbMetacarpal").second},
+             {"thumbProximal", model.limits("thumbProximal").second},
+             {"thumbDistal", model.limits("thumbDistal").second}});
   return g;
 }
 
-// A left-hand pinch on a wire at `p` with tangent `t`, approaching along `a` (a _|_ t).
-EffectorGrasp pinchGrasp(const Skeleton& sk, const Vector3d& p, const Vector3d& t,
-                         const Vector3d& a, const HandPosture& posture) {
-  const HandContact hc = handContact(sk, Side::kLeft);
+// A pinch on a wire at p (tangent `tan`, radius of the wire r_w) approached along `a`: the hand
+// is placed as the solved pinch posture puts the wire between the thumb and index pads, with
+// the index and thumb opened; then the index closes (last joint, middle joint) until it
+// touches, and the thumb (last joint, middle joint, base) until it touches.
+std::optional<EffectorGrasp> pinchWire(const Tools& t, const Vector3d& p, const Vector3d& tan,
+                                       const Vector3d& a, const HandPosture& pinch) {
+  const HandContact hc = handContact(t.sk, Side::kLeft);
   Matrix3d object_frame;
-  object_frame << t.cross(a), t, a;  // closing, wire, approach (as pinch_frame's columns)
+  object_frame << tan.cross(a), tan, a;
   EffectorGrasp g;
   g.effector = "left_hand";
+  g.posture = "pinch";
+  g.fingers = pinch;
   g.object_from_effector = Isometry3d::Identity();
   g.object_from_effector.linear() = object_frame * hc.pinch_frame.transpose();
   g.object_from_effector.translation() = p - g.object_from_effector.linear() * hc.pinch_point;
-  g.posture = "pinch";
-  g.fingers = posture;
+  const auto& model = modelOf(t, g.effector);
+  HandPosture target = pinch;
+  for (const char* k : {"indexIntermediate", "indexDistal"}) g.fingers[k] -= 0.45;
+  for (const char* k : {"thumbProximal", "thumbDistal"}) g.fingers[k] -= 0.6;
+  g.fingers["thumbMetacarpal"] -= 0.4;
+  for (auto& [k, v] : g.fingers) {
+    const auto [lo, hi] = model.limits(k);
+    v = std::clamp(v, lo, hi);
+  }
+  // The tucked fingers rest on the object where their tuck would reach into it, and the index
+  // and thumb open further where a thick part still fills the gap: each joint, last first,
+  // opens (0.05 rad steps, down to straight or its limit) until what it moves is clear.
+  for (const char* f : {"middle", "ring", "little", "index", "thumb"}) {
+    const bool thumb = std::string(f) == "thumb";
+    for (const char* seg : thumb ? std::vector<const char*>{"Distal", "Proximal", "Metacarpal"}
+                                 : std::vector<const char*>{"Distal", "Intermediate", "Proximal"}) {
+      const std::string k = std::string(f) + seg;
+      const auto moved = model.movedBy(k);
+      const double floor = thumb ? model.limits(k).first : 0.0;
+      while (g.fingers[k] > floor &&
+             planner::linksSignedDistance(t.object, model, g.fingers, g.object_from_effector,
+                                          moved) < 0)
+        g.fingers[k] = std::max(floor, g.fingers[k] - 0.05);
+    }
+  }
+  for (const char* k :
+       {"indexIntermediate", "indexDistal", "thumbProximal", "thumbDistal", "thumbMetacarpal"})
+    target[k] = model.limits(k).second;
+  target["thumbMetacarpal"] = pinch.at("thumbMetacarpal");
+  closeDofs(t, g,
+            {"indexDistal", "indexIntermediate", "thumbDistal", "thumbProximal", "thumbMetacarpal"},
+            target);
   return g;
 }
 
-// The gripper's tool frame at `origin`, approaching along `approach`, finger 1 towards `x_dir`.
-EffectorGrasp gripperGrasp(const Vector3d& origin, const Vector3d& approach, const Vector3d& x_dir,
-                           double object_radius) {
+// The gripper's tool frame at `origin`, approaching along `approach`, finger 1 towards `x_dir`,
+// fingers open; then each finger closes until it touches. The posture is named after the mean
+// joint angle.
+std::optional<EffectorGrasp> gripperClose(const Tools& t, const Vector3d& origin,
+                                          const Vector3d& approach, const Vector3d& x_dir) {
   EffectorGrasp g;
   g.effector = "gripper";
   const Vector3d z = approach.normalized();
@@ -87,9 +298,27 @@ EffectorGrasp gripperGrasp(const Vector3d& origin, const Vector3d& approach, con
   g.object_from_effector = Isometry3d::Identity();
   g.object_from_effector.linear() = r;
   g.object_from_effector.translation() = origin;
-  const double q = gripperAngleForRadius(object_radius);
-  g.posture = "closed_on_" + num(object_radius * 1000, 1) + "mm";
-  g.fingers = {{"finger1_joint", q}, {"finger2_joint", q}, {"finger3_joint", q}};
+  const auto& model = t.gripper;
+  const auto [lo, hi] = model.limits("finger1_joint");
+  std::map<std::string, double> target;
+  for (int i = 1; i <= 3; ++i) {
+    const std::string k = "finger" + std::to_string(i) + "_joint";
+    g.fingers[k] = lo;
+    target[k] = hi;
+  }
+  // Each finger opens only as far as it is clear: from the open limit towards closed, the first
+  // angle (0.05 rad steps) at which the finger is clear of the object.
+  for (int i = 1; i <= 3; ++i) {
+    const std::string k = "finger" + std::to_string(i) + "_joint";
+    const auto moved = model.movedBy(k);
+    while (g.fingers[k] < hi && planner::linksSignedDistance(t.object, model, g.fingers,
+                                                             g.object_from_effector, moved) < 0)
+      g.fingers[k] = std::min(hi, g.fingers[k] + 0.05);
+  }
+  closeDofs(t, g, {"finger1_joint", "finger2_joint", "finger3_joint"}, target);
+  double mean = 0;
+  for (const auto& [k, v] : g.fingers) mean += v / 3;
+  g.posture = "closed_" + num(mean, 2) + "rad";
   return g;
 }
 
@@ -106,47 +335,57 @@ Vector3d tangentAt(const std::vector<Vector3d>& line, std::size_t i, bool loop) 
   return (line[b] - line[a]).normalized();
 }
 
+// Keeps the one-hand grasps that hold, for the left hand and, mirrored, for the right.
+void addBothHands(const Tools& t, std::vector<Grasp>& out, const std::string& family,
+                  const std::optional<EffectorGrasp>& left) {
+  if (!left) {
+    ++(*t.rejected)[family];
+    return;
+  }
+  std::vector<Grasp> pair = {{family, {*left}}, {family, {mirrored(*left)}}};
+  for (const auto& g : pair)
+    if (holds(t, g)) out.push_back(g);
+}
+
 // Glasses: pinches along both temples (7 points x 5 approaches) and along the upper rims
 // (6 points per rim x 3 approaches), left hand; the right hand's are their mirror images.
-std::vector<Grasp> glassesGrasps(const Skeleton& sk) {
-  const GlassesGeometry g = glassesGeometry();
-  const HandPosture pinch = namedPostures(sk).at("pinch");
-  std::vector<EffectorGrasp> left;
-  for (const auto& temple : g.temples) {
+std::vector<Grasp> glassesGrasps(const Tools& t) {
+  const GlassesGeometry geo = glassesGeometry();
+  const HandPosture pinch = namedPostures(t.sk).at("pinch");
+  std::vector<Grasp> left;
+  for (const auto& temple : geo.temples) {
     for (int k = 0; k < 7; ++k) {
       const std::size_t i = 2 + static_cast<std::size_t>(k);  // the straight part, past the hinge
-      const Vector3d t = tangentAt(temple, i, false);
+      const Vector3d tan = tangentAt(temple, i, false);
       for (int a = -2; a <= 2; ++a) {
-        const Vector3d approach = -around(t, Vector3d::UnitZ(), a * 30.0 * kDeg);
-        left.push_back(pinchGrasp(sk, temple[i], t, approach, pinch));
+        const Vector3d approach = -around(tan, Vector3d::UnitZ(), a * 30.0 * kDeg);
+        addBothHands(t, left, "temple_pinch", pinchWire(t, temple[i], tan, approach, pinch));
       }
     }
   }
-  for (const auto& rim : g.rims) {
-    // Upper arc of the loop: the six points nearest the top, spread evenly.
+  for (const auto& rim : geo.rims) {
     const std::size_t n = rim.size();
     for (int k = 0; k < 6; ++k) {
       const std::size_t i = (n / 4 - 10 + 4 * static_cast<std::size_t>(k)) % n;
-      const Vector3d t = tangentAt(rim, i, true);
-      for (const Vector3d& from : {Vector3d(0, 0, -1), Vector3d(-1, 0, 0), Vector3d(1, 0, 0)}) {
-        left.push_back(pinchGrasp(sk, rim[i], t, around(t, from, 0.0), pinch));
-      }
+      const Vector3d tan = tangentAt(rim, i, true);
+      for (const Vector3d& from : {Vector3d(0, 0, -1), Vector3d(-1, 0, 0), Vector3d(1, 0, 0)})
+        addBothHands(t, left, "rim_pinch",
+                     pinchWire(t, rim[i], tan, around(tan, from, 0.0), pinch));
     }
   }
-  // The first 70 left-hand grasps hold a temple, the rest a rim.
+  // Left-hand grasps first, then the right hand's.
   std::vector<Grasp> out;
-  for (std::size_t i = 0; i < left.size(); ++i)
-    out.push_back({i < 70 ? "temple_pinch" : "rim_pinch", {left[i]}});
-  for (std::size_t i = 0; i < left.size(); ++i)
-    out.push_back({i < 70 ? "temple_pinch" : "rim_pinch", {mirrored(left[i])}});
+  for (const auto& g : left)
+    if (g.effectors[0].effector == "left_hand") out.push_back(g);
+  for (const auto& g : left)
+    if (g.effectors[0].effector == "right_hand") out.push_back(g);
   return out;
 }
 
-// Chess box: two-arm palm squeezes on opposite faces; three-arm = the two hands on the long
+// Chess box: two-arm palm presses on opposite faces; three-arm = the two hands on the long
 // faces plus the gripper on an end handle.
-std::vector<Grasp> chessBoxGrasps(const Skeleton& sk) {
+std::vector<Grasp> chessBoxGrasps(const Tools& t) {
   const Vector3d h = kChessBoxHalf;
-  const HandPosture palm = namedPostures(sk).at("palm");
   struct Face {
     Vector3d n, along;
     double half;
@@ -158,111 +397,134 @@ std::vector<Grasp> chessBoxGrasps(const Skeleton& sk) {
     const double s = 0.55 * f.half * slot;
     const Vector3d c = centre + f.n.cwiseProduct(h).cwiseAbs().norm() * f.n + s * f.along;
     const Vector3d thumb = Eigen::AngleAxisd(tilt_deg * kDeg, f.n) * Vector3d::UnitZ();
-    return palmGrasp(sk, side, c, f.n, thumb, "palm", palm);
+    return palmOnFace(t, side, c, f.n, thumb);
   };
   std::vector<Grasp> out;
+  auto keep = [&](const std::string& family, const std::vector<std::optional<EffectorGrasp>>& e) {
+    Grasp g{family, {}};
+    for (const auto& x : e) {
+      if (!x) {
+        ++(*t.rejected)[family];
+        return;
+      }
+      g.effectors.push_back(*x);
+    }
+    if (holds(t, g)) out.push_back(g);
+  };
   const std::pair<const Face*, const Face*> pairs[4] = {
       {&py, &ny}, {&ny, &py}, {&px, &nx}, {&nx, &px}};
   const std::pair<int, int> slots[7] = {{-1, -1}, {0, 0}, {1, 1}, {-1, 0}, {0, -1}, {0, 1}, {1, 0}};
   for (const auto& [fl, fr] : pairs)
     for (const auto& [sl, sr] : slots)
       for (double tilt : {-30.0, 0.0, 30.0})
-        out.push_back({"two_hand_squeeze",
-                       {handOn(Side::kLeft, *fl, sl, tilt), handOn(Side::kRight, *fr, sr, tilt)}});
+        keep("two_hand_squeeze",
+             {handOn(Side::kLeft, *fl, sl, tilt), handOn(Side::kRight, *fr, sr, tilt)});
   // Gripper on a handle: 2 ends x 3 positions along the grip x 2 approaches (outside, above).
-  std::vector<EffectorGrasp> gripper;
+  std::vector<std::optional<EffectorGrasp>> gripper;
   for (double sx : {1.0, -1.0})
     for (double y : {-0.02, 0.0, 0.02}) {
       const Vector3d bar(sx * (h.x() + kChessHandleOut), y, h.z());
-      gripper.push_back(gripperGrasp(bar, {-sx, 0, 0}, {0, 0, 1}, kChessHandleTube));
-      gripper.push_back(gripperGrasp(bar, {0, 0, -1}, {0, 1, 0}, kChessHandleTube));
+      // From outside: finger 1 above, or towards either leg of the U (the other two fingers
+      // then close on the grip from above and below); from above: finger 1 outside.
+      for (const Vector3d& x_dir : {Vector3d(0, 0, 1), Vector3d(0, 1, 0), Vector3d(0, -1, 0)})
+        gripper.push_back(gripperClose(t, bar, {-sx, 0, 0}, x_dir));
+      gripper.push_back(gripperClose(t, bar, {0, 0, -1}, {sx, 0, 0}));
     }
   for (const auto& [fl, fr] : {pairs[0], pairs[1]})
     for (int slot : {-1, 0, 1})
-      for (double tilt : {-30.0, 0.0, 30.0})
-        for (const auto& gg : gripper)
-          out.push_back(
-              {"hands_and_gripper",
-               {handOn(Side::kLeft, *fl, slot, tilt), handOn(Side::kRight, *fr, slot, tilt), gg}});
+      for (double tilt : {-30.0, 0.0, 30.0}) {
+        const auto l = handOn(Side::kLeft, *fl, slot, tilt),
+                   r = handOn(Side::kRight, *fr, slot, tilt);
+        for (const auto& gg : gripper) keep("hands_and_gripper", {l, r, gg});
+      }
   return out;
 }
 
-// Bar: power grasps at the two grips and the centre (2 stations each) x 6 directions round the
+// Bar: power wraps at the two grips and the centre (2 stations each) x 6 directions round the
 // bar x thumb towards +X or -X, per hand; the gripper at the same stations x 6 directions.
-std::vector<Grasp> barGrasps(const Skeleton& sk) {
-  const HandPosture wrap = wrapPosture(sk, kBarRadius);
+std::vector<Grasp> barGrasps(const Tools& t) {
   const double grip_mid = kBarLength / 2 - kBarGripLength / 2;
   const double stations[6] = {grip_mid - 0.02,  grip_mid + 0.02, -0.03, 0.03,
                               -grip_mid - 0.02, -grip_mid + 0.02};
   std::vector<Grasp> out;
+  auto region = [](double x) {
+    return std::abs(x) < 0.1 ? std::string("centre") : (x > 0 ? "red_end" : "blue_end");
+  };
   for (Side side : {Side::kLeft, Side::kRight})
     for (double x : stations)
       for (int k = 0; k < 6; ++k) {
         const Vector3d radial =
             around(Vector3d::UnitX(), Vector3d::UnitZ(), (k < 5 ? k - 2 : 4) * 45.0 * kDeg);
         for (double thumb : {1.0, -1.0}) {
-          const Vector3d c = Vector3d(x, 0, kBarRadius) + kBarRadius * radial;
-          const std::string region =
-              std::abs(x) < 0.1 ? "centre" : (x > 0 ? "red_end" : "blue_end");
-          out.push_back(
-              {"wrap_" + region,
-               {palmGrasp(sk, side, c, radial, Vector3d(thumb, 0, 0), "wrap_30mm", wrap)}});
+          const std::string family = "wrap_" + region(x);
+          std::optional<EffectorGrasp> made;
+          for (double along : {0.06, 0.07, 0.05, 0.08}) {
+            made = wrapCylinder(t, side, Vector3d(x, 0, kBarRadius), kBarRadius, radial,
+                                Vector3d(thumb, 0, 0), along, "wrap_30mm");
+            if (made && holds(t, {family, {*made}})) break;
+            made.reset();
+          }
+          if (made) out.push_back({family, {*made}});
         }
       }
   for (double x : stations)
     for (int k = 0; k < 6; ++k) {
       const Vector3d radial =
           around(Vector3d::UnitX(), Vector3d::UnitZ(), (k < 5 ? k - 2 : 4) * 45.0 * kDeg);
-      const std::string region = std::abs(x) < 0.1 ? "centre" : (x > 0 ? "red_end" : "blue_end");
-      out.push_back(
-          {"gripper_" + region,
-           {gripperGrasp(Vector3d(x, 0, kBarRadius), -radial, Vector3d::UnitX(), kBarRadius)}});
+      const auto g =
+          gripperClose(t, Vector3d(x, 0, kBarRadius), -radial, radial.cross(Vector3d::UnitX()));
+      const Grasp grasp{"gripper_" + region(x), {*g}};
+      if (holds(t, grasp)) out.push_back(grasp);
     }
   return out;
 }
 
 // Mug: handle pinches (5 points on the handle arc x 2 approaches) and body wraps (7 directions
 // away from the handle), per hand; the gripper from above (4 rolls) and from the side (7).
-std::vector<Grasp> mugGrasps(const Skeleton& sk) {
-  const auto postures = namedPostures(sk);
-  const HandPosture wrap = wrapPosture(sk, kMugRadius);
+std::vector<Grasp> mugGrasps(const Tools& t) {
+  const HandPosture pinch = namedPostures(t.sk).at("pinch");
   const Vector3d axis_base(kMugAxisX, 0, 0);
   const Vector3d arc_centre = axis_base + Vector3d(kMugRadius - 0.002, 0, kMugHeight / 2);
-  std::vector<EffectorGrasp> left;
-  std::vector<std::string> family;
+  std::vector<Grasp> both;
   for (int k = 0; k < 5; ++k) {
     const double a = (-60.0 + 30.0 * k) * kDeg;
     const Vector3d out_dir(std::cos(a), 0, std::sin(a));
-    const Vector3d p = arc_centre + (kMugHandleRadius + kMugHandleTube) * out_dir;
-    const Vector3d t = Vector3d(-std::sin(a), 0, std::cos(a));
-    for (const Vector3d& from : {Vector3d(-1, 0, 0), Vector3d(0, -1, 0)}) {
-      left.push_back(pinchGrasp(sk, p, t, around(t, from, 0.0), postures.at("pinch")));
-      family.push_back("handle_pinch");
-    }
+    const Vector3d p = arc_centre + kMugHandleRadius * out_dir;  // on the tube's centre line
+    const Vector3d tan = Vector3d(-std::sin(a), 0, std::cos(a));
+    for (const Vector3d& from : {Vector3d(-1, 0, 0), Vector3d(0, -1, 0)})
+      addBothHands(t, both, "handle_pinch", pinchWire(t, p, tan, around(tan, from, 0.0), pinch));
   }
   for (int k = 1; k <= 7; ++k) {
     const double a = 45.0 * k * kDeg;
     const Vector3d radial(std::cos(a), std::sin(a), 0);
-    left.push_back(palmGrasp(sk, Side::kLeft,
-                             axis_base + Vector3d(0, 0, 0.05) + kMugRadius * radial, radial,
-                             Vector3d::UnitZ(), "wrap_82mm", wrap));
-    family.push_back("body_wrap");
+    std::optional<EffectorGrasp> made;
+    for (double along : {0.06, 0.07, 0.05, 0.08, 0.04}) {
+      made = wrapCylinder(t, Side::kLeft, axis_base + Vector3d(0, 0, 0.05), kMugRadius, radial,
+                          Vector3d::UnitZ(), along, "wrap_82mm");
+      if (made && holds(t, {"body_wrap", {*made}}) && holds(t, {"body_wrap", {mirrored(*made)}}))
+        break;
+      made.reset();
+    }
+    addBothHands(t, both, "body_wrap", made);
   }
   std::vector<Grasp> out;
-  for (std::size_t i = 0; i < left.size(); ++i) out.push_back({family[i], {left[i]}});
-  for (std::size_t i = 0; i < left.size(); ++i) out.push_back({family[i], {mirrored(left[i])}});
+  for (const auto& g : both)
+    if (g.effectors[0].effector == "left_hand") out.push_back(g);
+  for (const auto& g : both)
+    if (g.effectors[0].effector == "right_hand") out.push_back(g);
   for (int k = 0; k < 4; ++k) {
     const double a = 30.0 * k * kDeg;
-    out.push_back({"gripper_top",
-                   {gripperGrasp(axis_base + Vector3d(0, 0, 0.06), {0, 0, -1},
-                                 {std::cos(a), std::sin(a), 0}, kMugRadius)}});
+    const auto g = gripperClose(t, axis_base + Vector3d(0, 0, 0.06), {0, 0, -1},
+                                {std::cos(a), std::sin(a), 0});
+    const Grasp grasp{"gripper_top", {*g}};
+    if (holds(t, grasp)) out.push_back(grasp);
   }
   for (int k = 1; k <= 7; ++k) {
     const double a = 45.0 * k * kDeg;
     const Vector3d radial(std::cos(a), std::sin(a), 0);
-    out.push_back(
-        {"gripper_side",
-         {gripperGrasp(axis_base + Vector3d(0, 0, 0.05), -radial, Vector3d::UnitZ(), 0.012)}});
+    const auto g = gripperClose(t, axis_base + Vector3d(0, 0, 0.05), -radial, Vector3d::UnitZ());
+    const Grasp grasp{"gripper_side", {*g}};
+    if (holds(t, grasp)) out.push_back(grasp);
   }
   return out;
 }
@@ -271,14 +533,55 @@ std::string className(std::size_t arms) {
   return arms == 1 ? "one_arm" : arms == 2 ? "two_arm" : "three_arm";
 }
 
+// The prop's triangles as the .glb stores them (glTF's Y-up axes turned back to Z up).
 }  // namespace
 
-std::vector<Grasp> makeGraspSet(const std::string& object) {
+planner::TriangleMesh readPropMesh(const std::string& path) {
+  Assimp::Importer importer;
+  const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate);
+  planner::TriangleMesh m;
+  m.name = path;
+  if (!scene) return m;
+  std::vector<std::pair<const aiNode*, aiMatrix4x4>> stack{
+      {scene->mRootNode, scene->mRootNode->mTransformation}};
+  while (!stack.empty()) {
+    const auto [n, g] = stack.back();
+    stack.pop_back();
+    for (unsigned i = 0; i < n->mNumMeshes; ++i) {
+      const aiMesh* mesh = scene->mMeshes[n->mMeshes[i]];
+      for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+        if (mesh->mFaces[f].mNumIndices != 3) continue;
+        const int base = static_cast<int>(m.vertices.size());
+        for (int k = 0; k < 3; ++k) {
+          const aiVector3D v = g * mesh->mVertices[mesh->mFaces[f].mIndices[k]];
+          m.vertices.emplace_back(v.x, -v.z, v.y);
+        }
+        m.triangles.emplace_back(base, base + 1, base + 2);
+      }
+    }
+    for (unsigned c = 0; c < n->mNumChildren; ++c)
+      stack.push_back({n->mChildren[c], g * n->mChildren[c]->mTransformation});
+  }
+  return m;
+}
+
+std::vector<Grasp> makeGraspSet(const std::string& object, const std::string& assets_dir,
+                                std::map<std::string, int>* rejected) {
   const Skeleton sk = makeSkeleton();
-  if (object == "glasses") return glassesGrasps(sk);
-  if (object == "chess_box") return chessBoxGrasps(sk);
-  if (object == "bar") return barGrasps(sk);
-  if (object == "mug") return mugGrasps(sk);
+  const planner::TriangleMesh mesh = readPropMesh(assets_dir + "/props/" + object + ".glb");
+  if (mesh.triangles.empty()) return {};
+  const planner::ContactObject contact(mesh);
+  std::map<std::string, int> ignored;
+  const Tools t{sk,
+                contact,
+                handEffector(sk, Side::kLeft),
+                handEffector(sk, Side::kRight),
+                gripperEffector(),
+                rejected ? rejected : &ignored};
+  if (object == "glasses") return glassesGrasps(t);
+  if (object == "chess_box") return chessBoxGrasps(t);
+  if (object == "bar") return barGrasps(t);
+  if (object == "mug") return mugGrasps(t);
   return {};
 }
 
@@ -301,7 +604,8 @@ std::string generateGraspSets(const std::string& dir, std::string& report) {
        "handle), per hand (mirrored); gripper from above (4 rolls) and from the side (7)"},
   };
   for (const auto& [object, rule] : rules) {
-    const std::vector<Grasp> grasps = makeGraspSet(object);
+    std::map<std::string, int> rejected;
+    const std::vector<Grasp> grasps = makeGraspSet(object, dir, &rejected);
     std::map<std::string, int> counts;
     for (const auto& g : grasps) ++counts[className(g.effectors.size())];
     std::ostringstream y;
@@ -346,7 +650,10 @@ std::string generateGraspSets(const std::string& dir, std::string& report) {
       return e;
     report += object + ".grasps.yaml: " + std::to_string(grasps.size()) + " grasps (one_arm " +
               std::to_string(counts["one_arm"]) + ", two_arm " + std::to_string(counts["two_arm"]) +
-              ", three_arm " + std::to_string(counts["three_arm"]) + ")\n";
+              ", three_arm " + std::to_string(counts["three_arm"]) +
+              "); dropped by the physical check:";
+    for (const auto& [family, n] : rejected) report += " " + family + " " + std::to_string(n);
+    report += "\n";
   }
   return {};
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "assets/src/effectors.hpp"
 #include "assets/src/hand_postures.hpp"
 #include "assets/src/human_layout.hpp"
 #include "assets/src/props.hpp"
@@ -93,11 +94,24 @@ std::string rigFileText(const Skeleton& sk, const std::vector<Vector3d>& positio
         ++dof_count;
       }
     }
+    // Every bone: one capsule fitted to the vertices it weights most (what readers that take
+    // one capsule per bone use). Hand bones also get `capsules`, the hand's own primitives
+    // (effectors.hpp): the shape grasps are made and checked with.
+    const std::vector<planner::Capsule> hand = handBoneCapsules(sk, b.name);
+    auto capsuleText = [](const Vector3d& a, const Vector3d& c, double r) {
+      return "{a: " + vec(a) + ", b: " + vec(c) + ", radius: " + num(r) + "}";
+    };
     const auto& pts = owned[i];
     if (pts.size() >= 4) {
       const Capsule c = fitCapsule(pts);
-      y << "    collision: {capsule: {a: " << vec(c.a - b.head) << ", b: " << vec(c.b - b.head)
-        << ", radius: " << num(c.radius) << "}}  # bone frame, rest\n";
+      y << "    collision: {capsule: " << capsuleText(c.a - b.head, c.b - b.head, c.radius);
+      if (!hand.empty()) {
+        y << ", capsules: [";
+        for (std::size_t k = 0; k < hand.size(); ++k)
+          y << (k ? ", " : "") << capsuleText(hand[k].a, hand[k].b, hand[k].radius_m);
+        y << "]";
+      }
+      y << "}  # bone frame, rest\n";
     }
   }
   y << "postures:  # radians, side-less keys; applies to either hand\n";

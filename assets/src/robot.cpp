@@ -116,6 +116,25 @@ double gripperAngleForRadius(double radius) {
   return std::clamp(std::asin(std::clamp(s, -1.0, 1.0)), g.min_rad, g.max_rad);
 }
 
+GripperCollision gripperCollision() {
+  const GripperGeometry g = gripperGeometry();
+  GripperCollision c;
+  for (const auto& l : buildLinks(g)) {
+    if (l.name == "gripper_palm") c.palm = l.collision;
+    if (l.name == "finger") c.finger = l.collision;
+  }
+  for (int i = 0; i < 3; ++i) {
+    const double a = 2 * kPi * i / 3;
+    c.palm_from_joint[static_cast<std::size_t>(i)] =
+        at({g.palm_radius * std::cos(a), g.palm_radius * std::sin(a), kPalmThickness},
+           Eigen::AngleAxisd(a, Vector3d::UnitZ()).toRotationMatrix());
+  }
+  c.palm_from_tool = at({0, 0, kPalmThickness + g.tool_depth});
+  c.min_rad = g.min_rad;
+  c.max_rad = g.max_rad;
+  return c;
+}
+
 std::string generateRobot(const std::string& dir, std::string& report) {
   const GripperGeometry g = gripperGeometry();
   const std::string root = dir + "/robots/arm6/";

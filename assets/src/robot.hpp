@@ -5,7 +5,11 @@
 // finger (3 DOF). The zero configuration stands vertically: the named non-obstructive
 // configuration "vertical". Written as URDF with STL visual and collision meshes.
 
+#include <Eigen/Geometry>
+#include <array>
 #include <string>
+
+#include "assets/src/mesh.hpp"
 
 namespace intent::assets {
 
@@ -23,6 +27,18 @@ struct GripperGeometry {
 GripperGeometry gripperGeometry();
 // Finger joint angle that brings the fingertip (surface) to `radius` from the axis.
 double gripperAngleForRadius(double radius);
+
+// The gripper as arm6.urdf describes it, for grasp making: the collision meshes of the palm
+// and of a finger (link frames), each finger joint's origin on the palm (axis (0, -1, 0) in it:
+// positive angles close), and the tool frame on the palm.
+struct GripperCollision {
+  Mesh palm, finger;                                 // collision meshes, link frames
+  std::array<Eigen::Isometry3d, 3> palm_from_joint;  // finger1..3 joint origins
+  Eigen::Vector3d axis = Eigen::Vector3d(0, -1, 0);  // finger joint axis, joint frame
+  Eigen::Isometry3d palm_from_tool = Eigen::Isometry3d::Identity();
+  double min_rad = 0.0, max_rad = 0.0;  // finger joint limits
+};
+GripperCollision gripperCollision();
 
 // Generates assets/robots/arm6/{arm6.urdf, arm6.limits.yaml, meshes/*.stl}.
 std::string generateRobot(const std::string& assets_dir, std::string& report);

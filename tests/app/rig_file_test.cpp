@@ -43,6 +43,15 @@ TEST(RigFile, ReadsTheShippedRig) {
   EXPECT_NEAR(upper->dofs[0].min_rad, -45 * kDeg, 1e-12);
   EXPECT_NEAR(upper->dofs[0].max_rad, 130 * kDeg, 1e-12);
   EXPECT_NEAR(upper->collision->radius_m, 0.069822, 1e-12);
+  EXPECT_TRUE(upper->collision_parts.empty());
+  // Hand bones carry the hand's own shape as well: the palm 7 capsules of its 13 mm half
+  // thickness, a phalanx one (grasp-sets.md "Collision shapes").
+  const RigBone* palm = rig.findBone("leftHand");
+  ASSERT_TRUE(palm);
+  ASSERT_EQ(palm->collision_parts.size(), 7u);
+  EXPECT_NEAR(palm->collision_parts[0].radius_m, 0.013, 1e-12);
+  EXPECT_TRUE(palm->collision_parts[0].a.isApprox(Eigen::Vector3d(-0.027, 0.016, -0.004)));
+  EXPECT_EQ(rig.findBone("rightIndexDistal")->collision_parts.size(), 1u);
   // The paper's hand: 19 side-less keys per hand; the arm: shoulder 3, elbow 2, wrist 2.
   EXPECT_EQ(rig.postureKeys("left").size(), 19u);
   EXPECT_EQ(rig.postureKeys("left"), rig.postureKeys("right"));

@@ -1,12 +1,12 @@
 // Every shipped grasp is physically valid (issue 9, docs/grasp-sets.md "Physical check"): the
 // hand is posed from the rig file alone (bones, DOF axes in dof_order, the 19 finger values of
-// the grasp, each bone's collision capsule) and the gripper from arm6.urdf alone (its finger
-// joints and collision meshes), at the grasp pose on the prop's mesh read from its .glb. Then:
-// nothing but a contact pad penetrates the object by more than 1 mm, every pad of the posture
-// (thumb and index tips for a pinch, the palm for a palm grasp, every finger phalanx for a wrap,
-// the three fingers for the gripper) lies within 1 mm of the surface, and opposing pads do not
-// overlap. Nothing here uses the generator's code; only the measuring (planner::
-// checkGraspContacts) is shared, and it has its own closed-form tests.
+// the grasp, each bone's collision capsules: the palm's several, one per other bone) and the
+// gripper from arm6.urdf alone (its finger joints and collision meshes), at the grasp pose on the
+// prop's mesh read from its .glb. Then: nothing but a contact pad penetrates the object by more
+// than 1 mm, every pad of the posture (thumb and index tips for a pinch, the palm for a palm grasp,
+// every finger phalanx for a wrap, the three fingers for the gripper) lies within 1 mm of the
+// surface, and opposing pads do not overlap. Nothing here uses the generator's code; only the
+// measuring (planner:: checkGraspContacts) is shared, and it has its own closed-form tests.
 #include <gtest/gtest.h>
 #include <urdf_parser/urdf_parser.h>
 #include <yaml-cpp/yaml.h>
@@ -33,8 +33,7 @@ struct RigBone {
   int parent = -1;
   Vector3d head;
   std::vector<std::pair<Vector3d, std::string>> dofs;  // axis, posture_key ("" for arm DOFs)
-  bool has_capsule = false;
-  planner::Capsule capsule;  // bone frame
+  std::vector<planner::Capsule> capsules;  // bone frame: `capsules` where given, else `capsule`
 };
 
 std::vector<RigBone> loadRig() {
@@ -50,9 +49,13 @@ std::vector<RigBone> loadRig() {
       r.dofs.emplace_back(vec3(d["axis"]),
                           d["posture_key"] ? d["posture_key"].as<std::string>() : "");
     if (b["collision"]) {
-      const YAML::Node c = b["collision"]["capsule"];
-      r.has_capsule = true;
-      r.capsule = {vec3(c["a"]), vec3(c["b"]), c["radius"].as<double>()};
+      auto capsule = [](const YAML::Node& c) {
+        return planner::Capsule{vec3(c["a"]), vec3(c["b"]), c["radius"].as<double>()};
+      };
+      if (b["collision"]["capsules"])
+        for (const auto& c : b["collision"]["capsules"]) r.capsules.push_back(capsule(c));
+      else
+        r.capsules.push_back(capsule(b["collision"]["capsule"]));
     }
     index[r.name] = static_cast<int>(bones.size());
     bones.push_back(r);
@@ -167,9 +170,7 @@ Isometry3d poseOf(const YAML::Node& e) {
 
 class GraspPhysics : public ::testing::TestWithParam<std::string> {};
 
-// DISABLED until the regenerated sets land: the shipped sets (fitted rig capsules, old postures)
-// fail it in every set (see docs/grasp-sets.md "Physical check"); remove the prefix then.
-TEST_P(GraspPhysics, DISABLED_EveryGraspHoldsWithoutPenetration) {
+TEST_P(GraspPhysics, EveryGraspHoldsWithoutPenetration) {
   const std::string object = GetParam();
   const YAML::Node file = YAML::LoadFile(assetPath("props/" + object + ".grasps.yaml"));
   const std::vector<RigBone> rig = loadRig();
@@ -209,7 +210,7 @@ TEST_P(GraspPhysics, DISABLED_EveryGraspHoldsWithoutPenetration) {
           object_from_effector * world[static_cast<std::size_t>(hand)].inverse();
       int thumb_tip = -1, index_tip = -1;
       for (std::size_t i = 0; i < rig.size(); ++i) {
-        if (!rig[i].has_capsule || !descendsFrom(rig, static_cast<int>(i), hand)) continue;
+        if (rig[i].capsules.empty() || !descendsFrom(rig, static_cast<int>(i), hand)) continue;
         const Isometry3d x = object_from_world * world[i];
         const std::string part = rig[i].name.substr(side.size());
         const bool phalanx = part.find("Proximal") != std::string::npos ||
@@ -227,11 +228,9 @@ TEST_P(GraspPhysics, DISABLED_EveryGraspHoldsWithoutPenetration) {
         if (part == "ThumbDistal") thumb_tip = static_cast<int>(bodies.size());
         if (part == "IndexDistal") index_tip = static_cast<int>(bodies.size());
         if (part == "Hand") palms.push_back(static_cast<int>(bodies.size()));
-        bodies.push_back({rig[i].name,
-                          pad,
-                          {{x * rig[i].capsule.a, x * rig[i].capsule.b, rig[i].capsule.radius_m}},
-                          {},
-                          {}});
+        std::vector<planner::Capsule> posed;
+        for (const auto& c : rig[i].capsules) posed.push_back({x * c.a, x * c.b, c.radius_m});
+        bodies.push_back({rig[i].name, pad, posed, {}, {}});
       }
       if (posture.rfind("pinch", 0) == 0) opposing.push_back({thumb_tip, index_tip});
     }
