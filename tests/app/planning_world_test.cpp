@@ -48,7 +48,7 @@ TEST(PlanningWorld, GlassesOnHeadScene) {
   ASSERT_EQ(problem.objects.size(), 1u);
   EXPECT_NEAR(lowestZ(problem.objects[0]), *problem.obstacles[0].top_z_m, 1e-6);
   EXPECT_EQ(problem.objects[0].support, "table");
-  EXPECT_EQ(problem.objects[0].grasps.grasps.size(), 212u);  // docs/grasp-sets.md
+  EXPECT_EQ(problem.objects[0].grasps.grasps.size(), 174u);  // docs/grasp-sets.md
 
   ASSERT_EQ(problem.actors.size(), 1u);
   const planner::ActorModel& human = problem.actors[0];
@@ -149,11 +149,11 @@ TEST(PlanningWorld, ChessBoxRobot) {
       (robot.world_from_base * robot.robot_tree->linkPose(robot.rest_q, arm.effector_link))
           .translation();
   EXPECT_LT((tool - Eigen::Vector3d(1.45 - 0.0203, 0.15005, 1.675)).norm(), 1e-6) << tool;
-  // Three-arm grasps exist in the set (docs/grasp-sets.md: 216).
+  // Three-arm grasps exist in the set (docs/grasp-sets.md: 324).
   const auto& grasps = problem.objects[0].grasps.grasps;
   EXPECT_EQ(std::count_if(grasps.begin(), grasps.end(),
                           [](const planner::Grasp& g) { return g.effectors.size() == 3; }),
-            216);
+            324);
 }
 
 TEST(PlanningWorld, AssetsAreReadOnce) {
