@@ -10,6 +10,7 @@
 #include <numbers>
 #include <optional>
 #include <set>
+#include <tuple>
 #include <sstream>
 
 #include "assets/src/effectors.hpp"
@@ -393,11 +394,15 @@ std::vector<Grasp> chessBoxGrasps(const Tools& t) {
   const Face py{{0, 1, 0}, {1, 0, 0}, h.x()}, ny{{0, -1, 0}, {1, 0, 0}, h.x()};
   const Face px{{1, 0, 0}, {0, 1, 0}, h.y()}, nx{{-1, 0, 0}, {0, 1, 0}, h.y()};
   const Vector3d centre(0, 0, h.z());
+  // Each (hand, face, station, tilt) is made once and reused by every grasp that has it.
+  std::map<std::tuple<int, const Face*, int, double>, std::optional<EffectorGrasp>> made;
   auto handOn = [&](Side side, const Face& f, int slot, double tilt_deg) {
+    const auto key = std::make_tuple(side == Side::kLeft ? 0 : 1, &f, slot, tilt_deg);
+    if (const auto it = made.find(key); it != made.end()) return it->second;
     const double s = 0.55 * f.half * slot;
     const Vector3d c = centre + f.n.cwiseProduct(h).cwiseAbs().norm() * f.n + s * f.along;
     const Vector3d thumb = Eigen::AngleAxisd(tilt_deg * kDeg, f.n) * Vector3d::UnitZ();
-    return palmOnFace(t, side, c, f.n, thumb);
+    return made[key] = palmOnFace(t, side, c, f.n, thumb);
   };
   std::vector<Grasp> out;
   auto keep = [&](const std::string& family, const std::vector<std::optional<EffectorGrasp>>& e) {
