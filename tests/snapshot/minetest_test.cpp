@@ -15,7 +15,7 @@ const std::filesystem::path kModels =
 
 TEST(Snapshot, MinetestCharacterPosed) {
   engine::ImportOptions options;
-  options.scale = 0.1f;  // minetest units: the character is ~17 tall -> 1.7 m
+  options.scale = Eigen::Vector3f::Constant(0.1f);  // minetest units: the character is ~17 tall -> 1.7 m
   engine::Model character = engine::loadModel(kModels / "character.b3d", options);
   // Minetest assigns the skin at run time; so do we.
   character.textures.push_back(engine::loadTextureImage(kModels / "character.png"));
