@@ -93,10 +93,15 @@ Candidate evaluate(const SwivelCircle& circle, double phi, const Eigen::Vector3d
     const double eta = wrapInto(branch == 0 ? eta0 : eta0 + M_PI, l.yaw_lower, l.yaw_upper);
     const Eigen::Matrix3d r0 = rotZ(-eta) * rotX(theta);
     const Eigen::Vector3d fl = r0.transpose() * f;
-    const double omega = wrapInto(std::atan2(-fl.x(), fl.y()), l.humeral_lower, l.humeral_upper);
+    // The humeral-rotation limits bound the twist about the upper arm measured from the
+    // shortest swing off the hanging arm (Codman's paradox): R = Rz(-eta) Rx(theta) Rz(omega)
+    // = swing * Rz(omega - eta), so twist = omega - eta (HumanArmLimits).
+    const double twist = wrapInto(std::atan2(-fl.x(), fl.y()) - eta, l.humeral_lower,
+                                  l.humeral_upper);
+    const double omega = twist + eta;
     const double violation = excess(eta, l.yaw_lower, l.yaw_upper) +
                              excess(theta, l.elevation_lower, l.elevation_upper) +
-                             excess(omega, l.humeral_lower, l.humeral_upper);
+                             excess(twist, l.humeral_lower, l.humeral_upper);
     if (branch == 0 || violation < c.shoulder_excess) {
       c.q[HumanArm::kYaw] = eta;
       c.q[HumanArm::kElevation] = theta;
@@ -304,7 +309,7 @@ bool HumanArmIk::refine(const Eigen::Isometry3d& target, Eigen::VectorXd& q,
     const Eigen::Matrix<double, 6, 1> e = poseError(target, pose);
     if (e.head<3>().norm() <= options_.position_tolerance_m &&
         e.tail<3>().norm() <= options_.orientation_tolerance_rad)
-      return chain_.withinLimits(q);
+      return arm_->withinLimits(q);  // the box and the humeral twist
     if (iterations >= options_.max_refinement_iterations) return false;
     // Eq. 3: a (damped) minimum-norm step dq0 plus the 1-D null space n (Eq. 4).
     const Eigen::Matrix<double, 6, 7> j = jac;

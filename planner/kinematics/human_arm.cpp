@@ -71,7 +71,9 @@ HumanArm::HumanArm(HumanArmParameters parameters) : parameters_(std::move(parame
   std::vector<JointSpec> arm = {
       revoluteJoint(n + "ShoulderYaw", id, -z, l.yaw_lower, l.yaw_upper, v, a),
       revoluteJoint(n + "ShoulderElevation", id, x, l.elevation_lower, l.elevation_upper, v, a),
-      revoluteJoint(n + "HumeralRotation", id, z, l.humeral_lower, l.humeral_upper, v, a),
+      // omega = twist + eta (HumanArmLimits): its box holds every twist at every yaw.
+      revoluteJoint(n + "HumeralRotation", id, z, l.humeral_lower + l.yaw_lower,
+                    l.humeral_upper + l.yaw_upper, v, a),
       revoluteJoint(n + "ElbowFlexion", translation(0, 0, -p.upper_arm_length_m), x, l.elbow_lower,
                     l.elbow_upper, v, a),
       revoluteJoint(n + "ForearmPronation", id, z, l.pronation_lower, l.pronation_upper, v, a),
@@ -143,6 +145,18 @@ ArmAngles armAnglesFromDirections(const Eigen::Vector3d& upper_arm,
   a.beta = std::acos(std::clamp(f.z(), -1.0, 1.0));
   a.alpha = std::atan2(f.x(), f.y());
   return a;
+}
+
+double HumanArm::humeralTwist(const Eigen::VectorXd& q) const {
+  const HumanArmLimits& l = parameters_.limits;
+  const double mid = 0.5 * (l.humeral_lower + l.humeral_upper);
+  return mid + std::remainder(q[kHumeralRotation] - q[kYaw] - mid, 2 * M_PI);
+}
+
+bool HumanArm::withinLimits(const Eigen::VectorXd& q) const {
+  const HumanArmLimits& l = parameters_.limits;
+  const double twist = humeralTwist(q);
+  return tree_.withinLimits(q) && twist >= l.humeral_lower - 1e-9 && twist <= l.humeral_upper + 1e-9;
 }
 
 }  // namespace intent::planner

@@ -27,7 +27,11 @@ enum class ArmSide { kRight, kLeft };
 struct HumanArmLimits {
   double yaw_lower = -1.0472, yaw_upper = 2.6180;              // eta: -60 .. 150 deg
   double elevation_lower = -0.7854, elevation_upper = 2.9671;  // theta: -45 .. 170 deg
-  double humeral_lower = -1.5708, humeral_upper = 1.2217;      // omega: -90 (ext) .. 70 (int)
+  // Humeral rotation: -90 (ext) .. 70 (int) deg, as the AAOS measures it (from the neutral
+  // reached by the shortest swing off the hanging arm: forearm forward when the arm is out to
+  // the side). In the Euler angles that twist is omega - eta, so these bound omega - eta; the
+  // tree's box for omega is [lower + yaw_lower, upper + yaw_upper] and the IK keeps the twist.
+  double humeral_lower = -1.5708, humeral_upper = 1.2217;
   double elbow_lower = 0.0, elbow_upper = 2.6180;              // flexion 0 .. 150 deg
   double pronation_lower = -1.3963, pronation_upper = 1.3963;  // supination 80 .. pronation 80
   double flexion_lower = -1.2217, flexion_upper = 1.3963;      // extension 70 .. flexion 80
@@ -93,6 +97,11 @@ class HumanArm {
 
   // The numbers it was built from.
   const HumanArmParameters& parameters() const { return parameters_; }
+  // The humeral twist of q (omega - eta wrapped to within pi of the range's middle): the
+  // quantity HumanArmLimits::humeral_lower/upper bound.
+  double humeralTwist(const Eigen::VectorXd& q) const;
+  // True when q (the arm's 7 joints) is inside every limit: the tree's box and the twist range.
+  bool withinLimits(const Eigen::VectorXd& q) const;
   // The arm as a kinematic tree (same FK as collision checking uses).
   const KinematicTree& tree() const { return tree_; }
   // Link index of the hand (wrist centre frame) and of the shoulder frame.

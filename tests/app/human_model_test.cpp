@@ -231,17 +231,22 @@ TEST(HumanModel, TheBindPostureReproducesTheRestPose) {
     for (size_t i = 0; i < rest.size(); ++i)
       EXPECT_LT((posed[i].matrix() - rest[i].matrix()).cwiseAbs().maxCoeff(), 1e-5)
           << s.model.nodes[i].name << (use_rig ? " (rig)" : " (no rig)");
-    // "arms_out" is the rest pose clamped into the limits. Only the humeral rotation leaves
-    // them: the upper arm out sideways with the elbow's hinge vertical is omega = 90 deg in
-    // the yaw-elevation-rotation sequence (Codman's paradox), the limit is 70. Clamping turns
-    // the straight arm about its own axis, so the wrists stay where the rest pose has them.
+    // "arms_out" is the rest pose, inside every limit. The upper arm out sideways with the
+    // elbow's hinge vertical is omega = 90 deg in the yaw-elevation-rotation sequence, but a
+    // humeral twist of 0 (omega - eta; Codman's paradox, HumanArmLimits): the anatomical
+    // neutral that the AAOS ranges are measured from.
     const planner::HumanBody& body = *human.rig.body;
-    EXPECT_LT((human.model.rest_q - body.tree().clampToLimits(human.rig.bind_q)).norm(), 1e-12);
+    EXPECT_LT((human.model.rest_q - human.rig.bind_q).norm(), 1e-12);
     for (int v = 0; v < body.tree().dof(); ++v) {
       const std::string& name = human.model.info.variable_names[v];
-      if (name.find("HumeralRotation") != std::string::npos) continue;
       EXPECT_GE(human.rig.bind_q[v], body.tree().lowerLimits()[v]) << name;
       EXPECT_LE(human.rig.bind_q[v], body.tree().upperLimits()[v]) << name;
+    }
+    for (const ArmSide side : {ArmSide::kRight, ArmSide::kLeft}) {
+      const auto& vars = body.armVariables(side);
+      EXPECT_NEAR(human.rig.bind_q[vars[planner::HumanArm::kHumeralRotation]] -
+                      human.rig.bind_q[vars[planner::HumanArm::kYaw]],
+                  0.0, 1e-6);
     }
     for (const ArmSide side : {ArmSide::kRight, ArmSide::kLeft}) {
       const int hand = body.handLink(side);
@@ -424,15 +429,14 @@ TEST(HumanModel, MechanismRestAndContactLinks) {
 
 TEST(HumanModel, ExplicitRestAnglesTurnTheRigsDofs) {
   // `rest: [...]`: 7 rig DOF angles per arm of `arms` (docs/task-scripts.md). All zeros is the
-  // asset's rest pose (clamped into the planner's limits, like arms_out); the right upper arm's
+  // asset's rest pose (= arms_out); the right upper arm's
   // abduction by -90 deg (human.rig.yaml: rightUpperArm abduction about the model's -X) lowers
   // the straight arm from -Y to hanging down from the shoulder at (-0.025, -0.185, 1.06): the
   // elbow 0.3255 m and the wrist 0.581 m below it; the left arm stays out.
   Scene s = shippedScene();
   s.actor.rest_joints_rad.assign(14, 0.0);
   const HumanActor zero = build(s, true);
-  const planner::KinematicTree& zero_tree = zero.model.human->tree();
-  EXPECT_LT((zero.model.rest_q - zero_tree.clampToLimits(zero.rig.bind_q)).norm(), 1e-9);
+  EXPECT_LT((zero.model.rest_q - zero.rig.bind_q).norm(), 1e-9);
   s.actor.rest_joints_rad[7 + 1] = -90 * kDeg;  // arms: [left, right]; right abduction
   const HumanActor bent = build(s, true);
   const planner::KinematicTree& tree = bent.model.human->tree();

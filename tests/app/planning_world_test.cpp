@@ -97,12 +97,10 @@ TEST(PlanningWorld, TheHumanIsTheSkinnedAssetsSkeleton) {
   const HumanActor asset = buildHumanActor(loaded.shot.actors[0], *loaded.actors[0].model,
                                            &loaded.shot.props[1], loaded.props[1].model.get());
   EXPECT_EQ(tree.dof(), asset.model.human->tree().dof());
-  // rest: arms_out = the rest pose, within the planner's joint limits (its 90 deg humeral
-  // rotation is clamped to the 70 deg limit: the straight arm turns about its own axis).
-  EXPECT_LT((human.rest_q - tree.clampToLimits(asset.rig.bind_q)).norm(), 1e-12);
+  EXPECT_LT((human.rest_q - asset.rig.bind_q).norm(), 1e-12);  // rest: arms_out = the rest pose
   for (const ArmSide side : {ArmSide::kRight, ArmSide::kLeft}) {
     const Eigen::Isometry3d world_from_effector =
-        human.world_from_base * tree.linkPose(asset.rig.bind_q, human.human->effectorLink(side));
+        human.world_from_base * tree.linkPose(human.rest_q, human.human->effectorLink(side));
     const double y = side == ArmSide::kRight ? -0.766 : 0.766;
     EXPECT_LT((world_from_effector.translation() - Eigen::Vector3d(-0.025, y, 1.06)).norm(), 1e-5)
         << world_from_effector.translation().transpose();

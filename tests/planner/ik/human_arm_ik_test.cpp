@@ -35,14 +35,16 @@ TEST(HumanArmIk, RoundTripOnRandomInLimitPostures) {
     int solved = 0, reachable = 0;
     const int n = 2000;
     for (int i = 0; i < n; ++i) {
-      const Eigen::VectorXd q0 = arm.tree().randomConfiguration(rng);
+      // In limits: the box and the humeral twist (HumanArmLimits).
+      Eigen::VectorXd q0 = arm.tree().randomConfiguration(rng);
+      while (!arm.withinLimits(q0)) q0 = arm.tree().randomConfiguration(rng);
       const Eigen::Isometry3d target = arm.handPose(q0);
       HumanArmIkSolution solution;
       const Status status = ik.solve(target, solution);
       ++reachable;
       if (!status.ok()) continue;
       ++solved;
-      ASSERT_TRUE(arm.tree().withinLimits(solution.q)) << "sample " << i;
+      ASSERT_TRUE(arm.withinLimits(solution.q)) << "sample " << i;
       const Eigen::Isometry3d reached = arm.handPose(solution.q);
       ASSERT_LT(positionError(reached, target), 1e-8);
       ASSERT_LT(orientationError(reached, target), 1e-8);
@@ -166,15 +168,16 @@ TEST(HumanArmIk, EveryAnswerIsWithinLimits) {
       HumanArmIkSolution solution;
       if (!ik.solve(target, solution).ok()) continue;
       ++solved;
-      ASSERT_TRUE(arm.tree().withinLimits(solution.q));
+      ASSERT_TRUE(arm.withinLimits(solution.q));
       ASSERT_LT(positionError(arm.handPose(solution.q), target), 1e-8);
       ASSERT_LT(orientationError(arm.handPose(solution.q), target), 1e-8);
     }
   }
   // Not vacuous: the checks above ran on enough answers. Random orientations make most targets
-  // unreachable within the wrist's limits: 156 of the 2000 are solved with these seeds (Dec 2026);
-  // the floor leaves room for small changes in the IK and catches one that stops answering.
-  EXPECT_GE(solved, 140) << "of 2000 random targets";
+  // unreachable within the wrist's limits: 123 of the 2000 are solved with these seeds since the
+  // humeral limits bound the anatomical twist (omega - eta; 156 when they bounded omega, Dec
+  // 2026); the floor leaves room for small changes in the IK and catches one that stops answering.
+  EXPECT_GE(solved, 110) << "of 2000 random targets";
 }
 
 // Fit y(t) = c + a cos t + b sin t; returns R^2 and the phase atan2(b, a).
