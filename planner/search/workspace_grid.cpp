@@ -76,7 +76,42 @@ WorkspaceGrid WorkspaceGrid::fromWorld(const CollisionWorld& world, const WorldS
       grid.addTriangle(pose * v[t[0]], pose * v[t[1]], pose * v[t[2]]);
     }
   }
+  grid.fillEnclosed();
   return grid;
+}
+
+int WorkspaceGrid::fillEnclosed() {
+  // Breadth-first from every free boundary cell; what it never reaches is sealed in.
+  std::vector<std::uint8_t> reached(occupied_.size(), 0);
+  std::vector<int> queue;
+  auto visit = [&](const Cell& c) {
+    const int i = index(c);
+    if (occupied_[i] || reached[i]) return;
+    reached[i] = 1;
+    queue.push_back(i);
+  };
+  for (int z = 0; z < size_[2]; ++z)
+    for (int y = 0; y < size_[1]; ++y)
+      for (int x = 0; x < size_[0]; ++x)
+        if (x == 0 || y == 0 || z == 0 || x == size_[0] - 1 || y == size_[1] - 1 ||
+            z == size_[2] - 1)
+          visit({x, y, z});
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const Cell c = cellOf(queue[head]);
+    for (int k = 0; k < 3; ++k)
+      for (int d : {-1, 1}) {
+        Cell n = c;
+        n[k] += d;
+        if (inside(n)) visit(n);
+      }
+  }
+  int filled = 0;
+  for (std::size_t i = 0; i < occupied_.size(); ++i)
+    if (!occupied_[i] && !reached[i]) {
+      occupied_[i] = 1;
+      ++filled;
+    }
+  return filled;
 }
 
 void WorkspaceGrid::addTriangle(const Eigen::Vector3d& a, const Eigen::Vector3d& b,

@@ -25,7 +25,7 @@ class WorkspaceGrid {
   WorkspaceGrid(const Eigen::Vector3d& origin, double cell_m, const Cell& size);
 
   // Grid covering [lower, upper] at cell_m, with every body of `world` except the object
-  // occupying cells (static bodies at their poses, arm links at `state`). Arm links the object
+  // occupying cells (their surfaces, then the cells they enclose: fillEnclosed) (static bodies at their poses, arm links at `state`). Arm links the object
   // may touch at `state` (the contact links of the effectors holding it) are left out: they
   // carry the object and never block its path. Static bodies it may touch (its support) stay:
   // touching is allowed, passing through is not.
@@ -35,6 +35,12 @@ class WorkspaceGrid {
 
   // Marks every cell a triangle (world coordinates) touches as occupied.
   void addTriangle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c);
+  // Marks every free cell that no 6-connected path of free cells joins to the grid's boundary
+  // as occupied: the inside of a closed body (a capsule's interior, a box's hollow). Surface
+  // voxelization leaves those cells free, and a goal point inside a body (worn glasses in the
+  // head's capsule) would otherwise seed its navigation function in a sealed pocket.
+  // fromWorld calls it. Returns the number of cells filled.
+  int fillEnclosed();
   // Marks one cell occupied (ignored outside the grid).
   void setOccupied(const Cell& cell, bool occupied = true);
 

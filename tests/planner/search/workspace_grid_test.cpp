@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/collision/triangle_mesh.hpp"
 #include "planner/search/object_rpp_planner.hpp"
 #include "tests/planner/search/planning_fixtures.hpp"
 
@@ -58,6 +59,36 @@ TEST(WorkspaceGrid, HoldingHandIsLeftOutOfItsObjectsGrid) {
   const ObjectRpp rpp(space);
   EXPECT_FALSE(rpp.grid().occupied(rpp.grid().cellAt(palm_centre)));
   EXPECT_TRUE(rpp.grid().occupied(rpp.grid().cellAt(forearm)));
+}
+
+TEST(WorkspaceGrid, TheInsideOfAClosedBodyIsOccupied) {
+  // A closed cube of side 0.2 m (two triangles a face) in a 0.4 m grid of 0.02 m cells: its
+  // faces mark a shell of cells, and the 9^3 cells inside the shell (cells 6..14 of each axis; the faces lie in cells 5 and 15) are sealed off from the
+  // boundary, so fillEnclosed occupies them; the cells between the cube and the grid's
+  // boundary stay free.
+  WorkspaceGrid grid(Eigen::Vector3d::Zero(), 0.02, {20, 20, 20});
+  const TriangleMesh cube = makeBoxMesh("cube", Eigen::Vector3d::Constant(0.2));
+  const Eigen::Vector3d centre(0.201, 0.201, 0.201);  // off the cell faces
+  for (const Eigen::Vector3i& t : cube.triangles)
+    grid.addTriangle(centre + cube.vertices[t[0]], centre + cube.vertices[t[1]],
+                     centre + cube.vertices[t[2]]);
+  const Cell middle = grid.cellAt(centre);
+  EXPECT_FALSE(grid.occupied(middle));  // the surface alone leaves the inside free
+  const int shell = grid.occupiedCount();
+  EXPECT_EQ(grid.fillEnclosed(), 9 * 9 * 9);
+  EXPECT_TRUE(grid.occupied(middle));
+  EXPECT_EQ(grid.occupiedCount(), shell + 9 * 9 * 9);
+  EXPECT_FALSE(grid.occupied(grid.cellAt(Eigen::Vector3d(0.03, 0.2, 0.2))));
+  // Open the cube (drop one face's two triangles): nothing is sealed any more.
+  WorkspaceGrid open(Eigen::Vector3d::Zero(), 0.02, {20, 20, 20});
+  for (std::size_t k = 0; k < cube.triangles.size(); ++k) {
+    const Eigen::Vector3i& t = cube.triangles[k];
+    const Eigen::Vector3d a = cube.vertices[t[0]], b = cube.vertices[t[1]], c = cube.vertices[t[2]];
+    if (a.z() > 0.09 && b.z() > 0.09 && c.z() > 0.09) continue;  // the top face
+    open.addTriangle(centre + a, centre + b, centre + c);
+  }
+  EXPECT_EQ(open.fillEnclosed(), 0);
+  EXPECT_FALSE(open.occupied(middle));
 }
 
 }  // namespace

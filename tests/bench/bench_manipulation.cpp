@@ -1,0 +1,88 @@
+// bench_manipulation: `intent plan` without the file I/O, on every shipped scenario of
+// assets/tasks and seeds 1..N (issue 10 "build/bench_manipulation"). The scenes are compiled
+// and built through app/planning_world exactly as `intent plan` builds them. One JSON line per
+// (scenario, seed): success, the failed stage's message, planning time split into object path /
+// layer search / transit paths, regrasps, layers, collision checks and IK calls; then one
+// summary line per scenario (success rate, median time). The peer the issue names is the
+// paper's own figure (3 minutes for glasses_on_head, 3.5 for chess_box), printed beside the
+// median; the exhaustive fewest-regrasps search is not written yet (docs/manipulation.md).
+// Usage: bench_manipulation [SEEDS] [TIME_LIMIT_S] [SCENARIO...] (defaults 20, 30, all).
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "app/loaded_shot.hpp"
+#include "app/planning_world.hpp"
+#include "app/task_script.hpp"
+#include "planner/manipulation/manipulation_planner.hpp"
+
+using namespace intent;
+
+namespace {
+
+// A JSON string literal of s (quotes and backslashes escaped, control characters dropped).
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (static_cast<unsigned char>(c) >= 0x20) out += c;
+  }
+  return out + "\"";
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int seeds = argc > 1 ? std::max(1, std::atoi(argv[1])) : 20;
+  const double time_limit_s = argc > 2 ? std::atof(argv[2]) : 30.0;
+  std::vector<std::string> scenarios;
+  for (int i = 3; i < argc; ++i) scenarios.push_back(argv[i]);
+  if (scenarios.empty())
+    scenarios = {"place_glasses", "glasses_on_head", "chess_box",
+                 "bar_swap",      "give_mug",        "two_objects"};
+  const std::filesystem::path tasks = std::filesystem::path(INTENT_SOURCE_DIR) / "assets/tasks";
+  for (const std::string& name : scenarios) {
+    const app::LoadedShot loaded = app::loadShot(app::compileTaskScript(tasks / (name + ".yaml")));
+    const planner::ManipulationProblem problem = app::buildManipulationProblem(loaded);
+    int solved = 0;
+    std::vector<double> times;
+    for (int seed = 1; seed <= seeds; ++seed) {
+      planner::ManipulationSettings settings;
+      settings.seed = static_cast<std::uint64_t>(seed);
+      settings.time_limit_s = time_limit_s;
+      const planner::ManipulationPlan plan = planner::planManipulation(problem, settings);
+      const planner::PlanStats& s = plan.stats;
+      solved += plan.status.ok() ? 1 : 0;
+      times.push_back(s.total_s);
+      std::printf(
+          "{\"bench\":\"manipulation\",\"scenario\":\"%s\",\"seed\":%d,\"success\":%s,"
+          "\"message\":%s,\"time_s\":%.4f,\"object_path_s\":%.4f,\"layer_search_s\":%.4f,"
+          "\"transit_s\":%.4f,\"regrasps\":%d,\"layers\":%d,\"segments\":%zu,"
+          "\"collision_checks\":%lld,\"ik_calls\":%lld,\"transit_plans\":%lld}\n",
+          name.c_str(), seed, plan.status.ok() ? "true" : "false",
+          quoted(plan.status.ok() ? "" : plan.status.message).c_str(), s.total_s, s.object_path_s,
+          s.layer_search_s, s.transit_s, s.regrasps, s.layers, plan.segments.size(),
+          static_cast<long long>(s.collision_checks), static_cast<long long>(s.ik_calls),
+          static_cast<long long>(s.transit_plans));
+      std::fflush(stdout);
+    }
+    const double paper_s = name == "glasses_on_head" ? 180.0 : name == "chess_box" ? 210.0 : 0.0;
+    std::printf(
+        "{\"bench\":\"manipulation_summary\",\"scenario\":\"%s\",\"seeds\":%d,\"success_rate\":%.3f,"
+        "\"median_time_s\":%.4f,\"time_limit_s\":%.1f,\"paper_time_s\":%s}\n",
+        name.c_str(), seeds, static_cast<double>(solved) / seeds, median(times), time_limit_s,
+        paper_s > 0 ? std::to_string(paper_s).c_str() : "null");
+    std::fflush(stdout);
+  }
+  return 0;
+}
