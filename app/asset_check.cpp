@@ -305,26 +305,29 @@ std::vector<std::string> modelSkeletonNodeNames(const fs::path& file) {
   }
 }
 
+std::optional<ModelFacts> modelFacts(const engine::Model& model) {
+  const std::vector<Eigen::Affine3f> nodes = engine::Pose(model).worldTransforms();
+  Eigen::AlignedBox3d box;
+  for (const engine::Mesh& mesh : model.meshes) {
+    if (mesh.node < 0 || static_cast<size_t>(mesh.node) >= nodes.size()) continue;
+    for (const Eigen::Vector3f& p : mesh.positions)
+      box.extend((nodes[static_cast<size_t>(mesh.node)] * p).cast<double>());
+  }
+  if (box.isEmpty()) return std::nullopt;
+  ModelFacts facts;
+  facts.size_m = box.sizes();
+  facts.top_m = box.max().z();
+  facts.bottom_m = box.min().z();
+  facts.file_unit_m = model.file_unit_m;
+  facts.unit_source = model.file_unit_source;
+  return facts;
+}
+
 std::optional<ModelFacts> modelFacts(const fs::path& file, const Eigen::Vector3d& scale) {
   try {
     engine::ImportOptions options;
     options.scale = scale.cast<float>();
-    const engine::Model model = engine::loadModel(file, options);
-    const std::vector<Eigen::Affine3f> nodes = engine::Pose(model).worldTransforms();
-    Eigen::AlignedBox3d box;
-    for (const engine::Mesh& mesh : model.meshes) {
-      if (mesh.node < 0 || static_cast<size_t>(mesh.node) >= nodes.size()) continue;
-      for (const Eigen::Vector3f& p : mesh.positions)
-        box.extend((nodes[static_cast<size_t>(mesh.node)] * p).cast<double>());
-    }
-    if (box.isEmpty()) return std::nullopt;
-    ModelFacts facts;
-    facts.size_m = box.sizes();
-    facts.top_m = box.max().z();
-    facts.bottom_m = box.min().z();
-    facts.file_unit_m = model.file_unit_m;
-    facts.unit_source = model.file_unit_source;
-    return facts;
+    return modelFacts(engine::loadModel(file, options));
   } catch (const engine::AssetError&) {
     return std::nullopt;
   }

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "engine/assets/model.hpp"
+
 namespace intent::app {
 
 // What a file is expected to hold.
@@ -40,6 +42,8 @@ struct ModelFacts {
   double file_unit_m = 1;                            // the file's unit [m per unit]
   std::string unit_source;                           // engine::Model::file_unit_source
 };
+// The facts of a model already imported (at its scale).
+std::optional<ModelFacts> modelFacts(const engine::Model& model);
 std::optional<ModelFacts> modelFacts(const std::filesystem::path& file,
                                      const Eigen::Vector3d& scale = Eigen::Vector3d::Ones());
 

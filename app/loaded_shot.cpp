@@ -1,6 +1,6 @@
 #include "app/loaded_shot.hpp"
 
-#include <yaml-cpp/yaml.h>
+#include "app/model_cache.hpp"
 
 #include <algorithm>
 #include <limits>
@@ -12,78 +12,6 @@ namespace intent::app {
 
 namespace {
 
-// Reads each model file once; later requests share the first load.
-class ModelCache {
- public:
-  // `scale`: the script's scale/units (issue 15), applied at import; a file used at two
-  // scales is two models.
-  std::shared_ptr<const engine::Model> load(const std::filesystem::path& file,
-                                            const SourceLocation& where,
-                                            const Eigen::Vector3d& scale = Eigen::Vector3d::Ones()) {
-    std::ostringstream key_text;
-    key_text.precision(17);
-    key_text << file.lexically_normal().string() << '|' << scale.x() << ',' << scale.y() << ','
-             << scale.z();
-    const std::string key = key_text.str();
-    if (const auto it = models_.find(key); it != models_.end()) return it->second;
-    try {
-      engine::ImportOptions options;
-      options.scale = scale.cast<float>();
-      auto model = std::make_shared<const engine::Model>(engine::loadModel(file, options));
-      models_[key] = model;
-      return model;
-    } catch (const engine::AssetError& e) {
-      throw InputError(where, e.what());
-    }
-  }
-  int count() const { return static_cast<int>(models_.size()); }
-
- private:
-  std::map<std::string, std::shared_ptr<const engine::Model>> models_;
-};
-
-// TEMPORARY, until the task-script compiler attaches the parsed grasp set to ObjectSpec
-// (app/grasp_set_reader, issue 10's grasp-io work): the grasp file's grasps
-// (docs/grasp-sets.md). The compiler has already validated the file's YAML.
-planner::GraspSet readGraspSetForNow(const ObjectSpec& object) {
-  planner::GraspSet set;
-  set.object = object.name;
-  if (object.grasps.empty()) return set;
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(object.grasps.string());
-  } catch (const YAML::Exception& e) {
-    throw InputError({object.grasps.string(), e.mark.line + 1, e.mark.column + 1}, e.msg);
-  }
-  if (root["object"]) set.object = root["object"].as<std::string>();
-  int id = 0;
-  for (const YAML::Node& g : root["grasps"]) {
-    planner::Grasp grasp;
-    grasp.id = id++;
-    grasp.family = g["family"] ? g["family"].as<std::string>() : "";
-    for (const YAML::Node& e : g["effectors"]) {
-      planner::GraspEffector effector;
-      effector.effector = e["effector"].as<std::string>();
-      const auto p = e["position"].as<std::vector<double>>();
-      const auto q = e["orientation_wxyz"].as<std::vector<double>>();
-      if (p.size() != 3 || q.size() != 4)
-        throw InputError({object.grasps.string(), e.Mark().line + 1, e.Mark().column + 1},
-                         "a grasp effector needs position [x, y, z] and orientation_wxyz [w, x, "
-                         "y, z]");
-      effector.object_from_effector.linear() =
-          Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
-      effector.object_from_effector.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
-      if (e["posture"]) effector.posture = e["posture"].as<std::string>();
-      if (e["fingers"])
-        for (const auto& f : e["fingers"])
-          effector.fingers[f.first.as<std::string>()] = f.second.as<double>();
-      grasp.effectors.push_back(std::move(effector));
-    }
-    grasp.grasp_class = static_cast<planner::GraspClass>(grasp.effectors.size());
-    set.grasps.push_back(std::move(grasp));
-  }
-  return set;
-}
 
 // A closed prism of `sides` faces around the z axis, centred on the origin (URDF cylinder).
 planner::TriangleMesh cylinderMesh(const std::string& name, double radius_m, double length_m) {
@@ -171,7 +99,9 @@ planner::TriangleMesh staticMesh(const engine::Model& model, const std::string& 
 
 LoadedShot loadShot(Shot shot) {
   LoadedShot loaded;
-  ModelCache cache;
+  // The compiler's cache: the models it measured are not read again.
+  if (!shot.models) shot.models = std::make_shared<ModelCache>();
+  ModelCache& cache = *shot.models;
   for (const PropSpec& prop : shot.props) {
     LoadedProp p;
     p.model = cache.load(prop.asset, prop.where, prop.scale);
@@ -187,7 +117,7 @@ LoadedShot loadShot(Shot shot) {
     LoadedActor a;
     if (!actor.asset.empty()) a.model = cache.load(actor.asset, actor.where);
     if (!actor.urdf.empty()) {
-      a.robot = parseUrdfFile(actor.urdf.string());
+      a.robot = actor.robot ? *actor.robot : parseUrdfFile(actor.urdf.string());
       for (const UrdfLink& link : a.robot->links)
         for (size_t i = 0; i < link.collisions.size(); ++i)
           a.collision.push_back(
@@ -214,7 +144,7 @@ LoadedShot loadShot(Shot shot) {
       const double top = loaded.props[static_cast<size_t>(prop - shot.props.begin())].top_z_m;
       o.world_from_object.translation().z() += top - lowestZ(o.mesh, o.world_from_object);
     }
-    o.grasps = readGraspSetForNow(object);
+    o.grasps = object.grasp_set;  // read and validated by the compiler
     loaded.objects.push_back(std::move(o));
   }
   loaded.models_read = cache.count();

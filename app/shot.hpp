@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,6 +16,9 @@
 #include "planner/manipulation/grasp.hpp"
 
 namespace intent::app {
+
+class ModelCache;  // app/model_cache.hpp
+struct UrdfRobot;  // app/urdf.hpp
 
 // A static prop: a mesh placed in the world (table, chair, wall).
 struct PropSpec {
@@ -46,6 +50,8 @@ struct ActorSpec {
   // Robots: the joint values of the named `rest` configuration (<urdf>.limits.yaml
   // named_configurations), by joint name; joints it does not name, and `home`, are 0.
   std::map<std::string, double> rest_named_joints;
+  // Robots: the URDF as the compiler parsed it, so later stages do not parse it again.
+  std::shared_ptr<const UrdfRobot> robot;
   std::string seat_prop;                          // the prop it sits on; empty if none
   double scale = 1.0;  // humans: uniform `scale`/`units` (only 1 is supported yet); robots 1
   Eigen::Vector3d size_m = Eigen::Vector3d::Zero();  // humans: bounding-box size [m]
@@ -123,6 +129,9 @@ struct ShotWarning {
 
 // The whole compiled script.
 struct Shot {
+  // Every model file the compiler read (support tops, sizes); loadShot reads the rest
+  // through it, so each file is imported once per run (app/model_cache.hpp).
+  std::shared_ptr<ModelCache> models;
   std::string name;              // output base name (frames: name.####.png)
   std::filesystem::path script;  // absolute path of the task script
   double fps = 24.0;             // frames per second

@@ -1,5 +1,7 @@
 #include "app/shot_scene.hpp"
 
+#include "app/model_cache.hpp"
+
 #include <algorithm>
 #include <functional>
 #include <map>
@@ -40,11 +42,14 @@ Eigen::Affine3f toFloat(const Eigen::Isometry3d& pose) {
 }
 
 // A URDF visual shape as a model in its link's frame (meshes from file, primitives built).
-engine::Model visualModel(const UrdfGeometry& geometry, const ActorSpec& actor) {
+// `cache`: the run's models (nullptr: read the file here).
+engine::Model visualModel(const UrdfGeometry& geometry, const ActorSpec& actor,
+                          ModelCache* cache) {
   const Eigen::Vector3f size = geometry.size.cast<float>();
   switch (geometry.kind) {
     case UrdfGeometry::Kind::kMesh: {
-      engine::Model model = loadOrReport(geometry.mesh_path, actor.where);
+      engine::Model model = cache ? *cache->load(geometry.mesh_path, actor.where)
+                                  : loadOrReport(geometry.mesh_path, actor.where);
       // The mesh's scale applies in the link frame, under the visual's origin.
       model.nodes[0].rest =
           Eigen::Affine3f(Eigen::Scaling(Eigen::Vector3f(geometry.scale.cast<float>()))) *
@@ -67,7 +72,8 @@ engine::Model visualModel(const UrdfGeometry& geometry, const ActorSpec& actor) 
 // Every visual of a URDF robot, placed by forward kinematics at its rest configuration:
 // the script's explicit joint values, else the zero configuration (the shipped arm's
 // "vertical" non-obstructive pose), clamped into the joint limits.
-void appendRobotLinks(const ActorSpec& actor, ShotScene& scene, const UrdfRobot* parsed = nullptr) {
+void appendRobotLinks(const ActorSpec& actor, ShotScene& scene, const UrdfRobot* parsed = nullptr,
+                      ModelCache* cache = nullptr) {
   const UrdfRobot robot = parsed ? *parsed : parseUrdfFile(actor.urdf.string());
   RobotInstances links{actor.name, toKinematicTree(robot), {}, actor.world_from_base, {}};
   const planner::KinematicTree& tree = links.tree;
@@ -83,7 +89,7 @@ void appendRobotLinks(const ActorSpec& actor, ShotScene& scene, const UrdfRobot*
     if (index < 0) continue;
     for (size_t v = 0; v < link.visuals.size(); ++v) {
       const UrdfGeometry& visual = link.visuals[v];
-      engine::Model model = visualModel(visual, actor);
+      engine::Model model = visualModel(visual, actor, cache);
       for (engine::Material& material : model.materials)
         material.base_color = visual.color.cast<float>();
       if (model.materials.empty()) {
@@ -116,6 +122,7 @@ namespace {
 // Where the scene's models and object placements come from: files (read here) or a LoadedShot.
 struct SceneSources {
   std::function<engine::Model(size_t)> prop, actor, object;       // by index into the Shot's lists
+  ModelCache* cache = nullptr;  // the run's models, for the robots' visual meshes
   std::function<std::optional<Eigen::Affine3f>(size_t)> resolved;  // an object's resolved pose
   std::function<const UrdfRobot*(size_t)> robot;                   // an actor's parsed URDF
 };
@@ -143,7 +150,7 @@ ShotScene buildScene(const Shot& shot, const SceneSources& sources) {
     // Humanoids stand in their asset's rest pose, robots in their rest configuration, until
     // an animation poses them.
     if (!actor.asset.empty()) add(scene, actor.name, sources.actor(i), toFloat(actor.world_from_base));
-    if (!actor.urdf.empty()) appendRobotLinks(actor, scene, sources.robot(i));
+    if (!actor.urdf.empty()) appendRobotLinks(actor, scene, sources.robot(i), sources.cache);
   }
   for (size_t i = 0; i < shot.objects.size(); ++i) {
     const ObjectSpec& object = shot.objects[i];
@@ -209,6 +216,7 @@ ShotScene loadShotScene(const LoadedShot& loaded) {
   sources.robot = [&](size_t i) -> const UrdfRobot* {
     return loaded.actors.at(i).robot ? &*loaded.actors.at(i).robot : nullptr;
   };
+  sources.cache = loaded.shot.models.get();
   return buildScene(loaded.shot, sources);
 }
 

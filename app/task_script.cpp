@@ -1,5 +1,7 @@
 #include "app/task_script.hpp"
 
+#include "app/model_cache.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -19,7 +21,17 @@ namespace fs = std::filesystem;
 
 namespace script {
 
+std::shared_ptr<const engine::Model> Compiler::cachedModel(const std::filesystem::path& file,
+                                                           const Eigen::Vector3d& scale) {
+  try {
+    return shot_.models->load(file, {display_.string(), 1, 1}, scale);
+  } catch (const InputError&) {
+    return nullptr;
+  }
+}
+
 Shot Compiler::compile(std::string_view text_view) {
+  shot_.models = std::make_shared<ModelCache>();  // each model read once per run
   const YAML::Node root = loadDocument(text_view);
   if (root.IsNull())
     throw InputError(

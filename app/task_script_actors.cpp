@@ -52,7 +52,10 @@ void Compiler::compileActor(const Entry& entry) {
   const bool human = f.has("asset");
   if (human) {
     actor.asset = readFile(f.get("asset"), "asset of " + what, AssetKind::kModel);
-    skeleton_nodes_[entry.name] = modelSkeletonNodeNames(actor.asset);
+    std::vector<std::string> nodes;
+    if (const auto model = cachedModel(actor.asset); model && !model->skins.empty())
+      for (const engine::Node& node : model->nodes) nodes.push_back(node.name);
+    skeleton_nodes_[entry.name] = std::move(nodes);
     // A rig file beside the asset states its DOFs, limits and hand postures; its errors
     // point into it.
     const fs::path shown = (folder_ / f.get("asset").Scalar()).lexically_normal();
@@ -65,6 +68,7 @@ void Compiler::compileActor(const Entry& entry) {
         parseUrdfFile((folder_ / f.get("urdf").Scalar()).lexically_normal().string());
     for (const UrdfLink& link : robot.links) urdf_links_[entry.name].push_back(link.name);
     robots_[entry.name] = robot;
+    actor.robot = std::make_shared<const UrdfRobot>(robot);
   }
   actor.world_from_base = readPlacement(f, "position");
   if (!human && (f.has("scale") || f.has("units")))

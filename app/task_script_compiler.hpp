@@ -60,6 +60,11 @@ class Compiler : public ScriptReader {
   Shot compile(std::string_view text);
 
  private:
+  // The model of `file` at `scale` through the Shot's cache (read once per run); nullptr when
+  // it cannot be imported (the asset check reports why).
+  std::shared_ptr<const engine::Model> cachedModel(
+      const std::filesystem::path& file, const Eigen::Vector3d& scale = Eigen::Vector3d::Ones());
+
   // --- scene (task_script_scene.cpp) --------------------------------------------------------
   std::filesystem::path readFile(const YAML::Node& node, const std::string& what,
                                  AssetKind kind) const;

@@ -90,7 +90,9 @@ std::optional<ModelFacts> Compiler::reportSize(const std::string& what,
                                               const Eigen::Vector3d& scale,
                                               const SourceLocation& where, Eigen::Vector3d& size_m,
                                               bool acted_on_object, bool actor) {
-  const auto facts = modelFacts(asset, scale);
+  const auto model = cachedModel(asset, scale);
+  if (!model) return std::nullopt;
+  const auto facts = modelFacts(*model);
   if (!facts) return facts;
   size_m = facts->size_m;
   // An arm span (fingertip to fingertip, arms out) is about a person's height, 1.5-1.9 m; a

@@ -147,7 +147,11 @@ void Compiler::compileObject(const Entry& entry) {
     if (on.has("yaw")) object.support_yaw_rad = readAngle(on.get("yaw"), "yaw of " + what);
     PropSpec& support = shot_.props.at(prop.index);
     // Without a stated `top`, the surface is the top of the prop's model.
-    if (!support.top_height_m) support.top_height_m = modelTopHeight(support.asset, support.scale);
+    if (!support.top_height_m) {
+      const auto model = cachedModel(support.asset, support.scale);
+      const auto facts = model ? modelFacts(*model) : std::nullopt;
+      if (facts) support.top_height_m = facts->top_m;
+    }
     const double top = support.top_height_m.value_or(0.0);
     object.support_height_known = support.top_height_m.has_value();
     Eigen::Isometry3d on_top = Eigen::Isometry3d::Identity();

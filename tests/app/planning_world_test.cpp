@@ -11,6 +11,7 @@
 #include <filesystem>
 
 #include "app/human_model.hpp"
+#include "app/model_cache.hpp"
 #include "app/task_script.hpp"
 
 namespace intent::app {
@@ -156,9 +157,24 @@ TEST(PlanningWorld, ChessBoxRobot) {
 
 TEST(PlanningWorld, AssetsAreReadOnce) {
   // chess_box: table, chair, human, chess box, and the robot's collision STLs (base, link1-6,
-  // palm, one shared finger mesh): 4 + 9 distinct files.
-  const LoadedShot loaded = load("chess_box.yaml");
+  // palm, one shared finger mesh): 4 + 9 distinct files, each read once in the whole run: the
+  // compiler measures the table's top, the box's size and the human's skeleton through the
+  // shot's cache, and loadShot takes those same models from it.
+  Shot shot = compileTaskScript(kTasks / "chess_box.yaml");
+  ASSERT_TRUE(shot.models);
+  const std::shared_ptr<const engine::Model> table = shot.models->find(shot.props[0].asset);
+  const std::shared_ptr<const engine::Model> human = shot.models->find(shot.actors[0].asset);
+  ASSERT_TRUE(table);  // read by the compiler for the support's top
+  ASSERT_TRUE(human);  // read by the compiler for the bones map
+  const int compiled = shot.models->count();
+  const LoadedShot loaded = loadShot(std::move(shot));
+  EXPECT_EQ(loaded.props[0].model.get(), table.get());  // not read again
+  EXPECT_EQ(loaded.actors[0].model.get(), human.get());
   EXPECT_EQ(loaded.models_read, 13);
+  EXPECT_LT(compiled, 13);
+  // The URDF is the compiler's parse.
+  ASSERT_TRUE(loaded.shot.actors[1].robot);
+  EXPECT_EQ(loaded.actors[1].robot->joints.size(), loaded.shot.actors[1].robot->joints.size());
   // Props and objects share nothing; the three fingers share one mesh file.
   EXPECT_EQ(loaded.actors[1].collision.size(), 11u);
 }

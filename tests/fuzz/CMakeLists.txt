@@ -41,6 +41,7 @@ add_executable(task_script_fuzz
   ${INTENT_ROOT}/app/yaml_document.cpp
   ${INTENT_ROOT}/planner/manipulation/grasp.cpp
   ${INTENT_ROOT}/app/asset_check.cpp
+  ${INTENT_ROOT}/app/model_cache.cpp
   ${INTENT_ROOT}/app/did_you_mean.cpp
   ${INTENT_ROOT}/app/diagnostic.cpp
   # The URDF reader (robots are validated by it) and the planner tree it can build.
