@@ -61,7 +61,10 @@ int enumerateRange(const planner::GraspAssigner& assigner, planner::CollisionCon
 
 int main(int argc, char** argv) {
   const int repeats = argc > 1 ? std::max(1, std::atoi(argv[1])) : 20;
-  for (const char* name : {"glasses_on_head", "chess_box"}) {
+  // place_glasses: the glasses on a table within reach (x = 0.62), where the assignments are
+  // actually posed and collision-checked; the shipped glasses_on_head and chess_box tables
+  // (x = 0.8) put every grasp out of reach today (docs/manipulation.md "Status").
+  for (const char* name : {"place_glasses", "glasses_on_head", "chess_box"}) {
     const std::string script = std::string(INTENT_SOURCE_DIR) + "/assets/tasks/" + name + ".yaml";
     const app::LoadedShot loaded = app::loadShot(app::compileTaskScript(script));
     const planner::ManipulationProblem problem = app::buildManipulationProblem(loaded);
