@@ -12,22 +12,14 @@
 #include <numbers>
 
 #include "app/shot_motion.hpp"
+#include "tests/app/planned_place_glasses.hpp"
 
 namespace intent::app {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
-const std::string kTask = std::string(INTENT_SOURCE_DIR) + "/assets/tasks/place_glasses.yaml";
+using intent::testing::placeGlasses;
 
-// Planned once per test process (each TEST runs in its own process under ctest).
-const ShotMotion& placeGlasses() {
-  static const ShotMotion shot = [] {
-    ShotMotionRequest request;
-    request.script = kTask;
-    return buildShotMotion(request);
-  }();
-  return shot;
-}
 
 // World transform of (instance, node) at frame index f (0-based), the renderer's way.
 Eigen::Affine3f boundWorld(const ShotMotion& s, int instance, int node, int f) {

@@ -17,6 +17,7 @@
 #include "engine/assets/model.hpp"
 #include "engine/render/renderer.hpp"
 #include "tests/snapshot/golden.hpp"
+#include "tests/snapshot/shot_bounds.hpp"
 
 namespace intent::snapshot {
 namespace {
@@ -105,18 +106,7 @@ engine::Image render(const app::ShotScene& shot_scene, const engine::Camera& cam
   return renderer().render(scene, cam);
 }
 
-Eigen::AlignedBox3f worldBounds(const app::ShotScene& scene, const std::string& name) {
-  const int i = scene.find(name);
-  EXPECT_GE(i, 0) << name;
-  const engine::ShotInstance& instance = scene.instances.at(static_cast<size_t>(i));
-  const engine::Model& model = scene.models.at(static_cast<size_t>(instance.model));
-  const Eigen::AlignedBox3f local = engine::modelBounds(model, engine::Pose(model).worldTransforms());
-  Eigen::AlignedBox3f world;
-  for (int c = 0; c < 8; ++c)
-    world.extend(instance.world_from_model *
-                 local.corner(static_cast<Eigen::AlignedBox3f::CornerType>(c)));
-  return world;
-}
+using intent::testing::worldBounds;
 
 TEST(ModelUnits, CentimetreColladaMatchesMetres) {
   const fs::path dir = scratch();

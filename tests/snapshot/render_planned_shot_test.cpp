@@ -14,22 +14,15 @@
 #include "app/shot_motion.hpp"
 #include "engine/export/bvh_writer.hpp"
 #include "engine/media/image.hpp"
+#include "tests/app/planned_place_glasses.hpp"
 
 namespace intent::app {
 namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kTask = std::string(INTENT_SOURCE_DIR) + "/assets/tasks/place_glasses.yaml";
+using intent::testing::placeGlasses;
 
-const ShotMotion& placeGlasses() {
-  static const ShotMotion shot = [] {
-    ShotMotionRequest request;
-    request.script = kTask;
-    return buildShotMotion(request);
-  }();
-  return shot;
-}
 
 fs::path freshDir(const std::string& name) {
   const fs::path dir =

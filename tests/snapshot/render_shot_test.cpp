@@ -17,6 +17,7 @@
 #include "engine/media/contact_sheet.hpp"
 
 #include "engine/media/image.hpp"
+#include "tests/snapshot/shot_bounds.hpp"
 
 namespace intent::app {
 namespace {
@@ -73,19 +74,7 @@ TEST(RenderShot, WritesNumberedFramesAndRangesMatchTheFullRender) {
             engine::readImage(full.output_dir / "table_shot.0002.png").rgb);
 }
 
-// World-space bounds of one instance of a loaded shot, in its rest pose.
-Eigen::AlignedBox3f worldBounds(const ShotScene& scene, const std::string& name) {
-  const int i = scene.find(name);
-  EXPECT_GE(i, 0) << name;
-  const engine::ShotInstance& instance = scene.instances.at(static_cast<size_t>(i));
-  const engine::Model& model = scene.models.at(static_cast<size_t>(instance.model));
-  const Eigen::AlignedBox3f local = engine::modelBounds(model, engine::Pose(model).worldTransforms());
-  Eigen::AlignedBox3f world;
-  for (int c = 0; c < 8; ++c)
-    world.extend(instance.world_from_model *
-                 local.corner(static_cast<Eigen::AlignedBox3f::CornerType>(c)));
-  return world;
-}
+using intent::testing::worldBounds;
 
 TEST(RenderShot, ObjectsRestOnTheirSupport) {
   if (!std::filesystem::exists(kProps / "table.glb")) GTEST_SKIP() << "assets not generated";
