@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <numbers>
 #include <set>
@@ -58,7 +59,11 @@ std::string lowerFirst(std::string s) {
 // The skeleton of the loaded model at rest, looked up by VRM name through the bones map.
 class Skeleton {
  public:
-  Skeleton(const ActorSpec& actor, const engine::Model& model) : actor_(actor), model_(model) {
+  // Every bone's rest frame carries the model's import scaling (the file's unit and the
+  // actor's `scale`, a root scaling: engine::ImportOptions::scale); `bone_scale` is that
+  // uniform factor, divided out of the rest frames here (positions stay scaled, in metres).
+  Skeleton(const ActorSpec& actor, const engine::Model& model, double bone_scale)
+      : actor_(actor), model_(model), bone_scale_(bone_scale) {
     const std::vector<Eigen::Affine3f> world = engine::Pose(model).worldTransforms();
     for (const Eigen::Affine3f& w : world) {
       Isometry3d iso = Isometry3d::Identity();
@@ -66,7 +71,8 @@ class Skeleton {
       iso.linear() = wd.rotation();
       iso.translation() = wd.translation();
       rest_.push_back(iso);
-      scale_ok_.push_back((wd.linear().colwise().norm().array() - 1.0).abs().maxCoeff() < 1e-4);
+      scale_ok_.push_back(
+          (wd.linear().colwise().norm().array() / bone_scale - 1.0).abs().maxCoeff() < 1e-4);
     }
   }
   // The asset's node name of a VRM bone.
@@ -90,7 +96,9 @@ class Skeleton {
     if (!scale_ok_[static_cast<size_t>(*node)])
       throw InputError(actor_.where, "bone '" + assetName(vrm) + "' of '" +
                                          actor_.asset.filename().string() +
-                                         "' is scaled at rest; the planner needs unscaled bones");
+                                         "' is scaled at rest (other than the model's scale " +
+                                         formatBoneScale(bone_scale_) +
+                                         "); the planner needs unscaled bones");
     return *node;
   }
   const Isometry3d& rest(int node) const { return rest_[static_cast<size_t>(node)]; }
@@ -99,7 +107,13 @@ class Skeleton {
  private:
   const ActorSpec& actor_;
   const engine::Model& model_;
+  static std::string formatBoneScale(double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", v);
+    return text;
+  }
   std::vector<Isometry3d> rest_;  // model_from_node at rest, rotation part
+  double bone_scale_ = 1.0;
   std::vector<bool> scale_ok_;
 };
 
@@ -258,10 +272,34 @@ const std::vector<std::string>& humanRestNames() {
 
 HumanActor buildHumanActor(const ActorSpec& actor, const engine::Model& model, const PropSpec* seat,
                            const engine::Model* seat_model, const HumanActorOptions& options) {
-  const Skeleton skeleton(actor, model);
+  // The actor's scale (issue 15) is applied once, as the model's was at import: the model
+  // arrives scaled (ModelCache::load with ActorSpec::scale), and its rig file is scaled by the
+  // same factor here; everything below - segment lengths, the IK's reach, capsules, hand
+  // geometry, the binding - is measured from these two. The model must have been imported at
+  // that scale.
+  const Eigen::Vector3f user_scale = model.user_scale;
+  if ((user_scale.array() - static_cast<float>(actor.scale)).abs().maxCoeff() >
+      1e-6f * static_cast<float>(actor.scale))
+    throw std::logic_error("buildHumanActor: the model of '" + actor.name +
+                           "' was imported at another scale than the actor's");
+  // The bones' world scale at rest: the model's root scaling (file unit times the actor's
+  // scale), measured on the hips so a file whose root carries its unit is handled alike.
+  double bone_scale = 1.0;
+  if (const auto hips_node = model.findNode(
+          actor.bone_names.count("hips") ? actor.bone_names.at("hips") : std::string("hips"))) {
+    const Eigen::Vector3d norms = engine::Pose(model)
+                                      .worldTransforms()[static_cast<size_t>(*hips_node)]
+                                      .linear()
+                                      .colwise()
+                                      .norm()
+                                      .cast<double>();
+    bone_scale = norms.mean();
+  }
+  const Skeleton skeleton(actor, model, bone_scale);
   std::optional<RigFile> rig;
   if (options.use_rig_file) {
-    if (const auto file = rigFileFor(actor.asset)) rig = readRigFile(*file);
+    if (const auto file = rigFileFor(actor.asset))
+      rig = scaledRigFile(readRigFile(*file), actor.scale);
   }
   HumanActor out;
   HumanRig& bind = out.rig;
@@ -308,6 +346,7 @@ HumanActor buildHumanActor(const ActorSpec& actor, const engine::Model& model, c
   const Isometry3d& torso_from_model = bind.torso_from_model;
   const Matrix3d torso_from_model_r = torso_from_model.linear();
   auto toTorso = [&](const Vector3d& p) { return Vector3d(torso_from_model * p); };
+  bind.bone_scale = bone_scale;
 
   // 2. Per side: arm parameters from the joint centres, the hand's frame, the bind posture.
   struct Side {
@@ -685,7 +724,8 @@ std::vector<Eigen::Affine3f> humanBoneLocals(const HumanRig& rig, const engine::
       const BoundBone& b = rig.bones[next++];
       const Isometry3d target =
           model_from_seat * seat_from_link[static_cast<size_t>(b.link)] * b.link_from_node;
-      world[i] = Eigen::Affine3d(target.matrix());
+      // The bone keeps the model's import scaling, so its skin is scaled as the rest is.
+      world[i] = Eigen::Affine3d(target.matrix()) * Eigen::Scaling(rig.bone_scale);
       const Eigen::Affine3d parent_world =
           parent < 0 ? Eigen::Affine3d::Identity() : world[static_cast<size_t>(parent)];
       locals.push_back(Eigen::Affine3f((parent_world.inverse() * world[i]).matrix().cast<float>()));

@@ -59,6 +59,9 @@ struct HumanRig {
   Eigen::VectorXd bind_q;           // body configuration that reproduces the rest pose
   std::optional<SeatBinding> seat;  // the chair prop that turns with the swivel
   bool from_rig_file = false;       // capsules and finger DOFs came from the rig file
+  // The bones' uniform world scale at rest: the model's import scaling (its file's unit times
+  // the actor's `scale`); posed bones keep it, so the skin scales with the skeleton.
+  double bone_scale = 1.0;
 };
 
 // Options for building the human.

@@ -115,7 +115,8 @@ LoadedShot loadShot(Shot shot) {
   }
   for (const ActorSpec& actor : shot.actors) {
     LoadedActor a;
-    if (!actor.asset.empty()) a.model = cache.load(actor.asset, actor.where);
+    if (!actor.asset.empty())
+      a.model = cache.load(actor.asset, actor.where, Eigen::Vector3d::Constant(actor.scale));
     if (!actor.urdf.empty()) {
       a.robot = actor.robot ? *actor.robot : parseUrdfFile(actor.urdf.string());
       for (const UrdfLink& link : a.robot->links)

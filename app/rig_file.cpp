@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <set>
+#include <stdexcept>
 
 #include "app/did_you_mean.hpp"
 #include "app/yaml_document.hpp"
@@ -332,6 +333,32 @@ std::optional<fs::path> rigFileFor(const fs::path& model) {
   std::error_code ec;
   if (fs::is_regular_file(rig, ec)) return rig;
   return std::nullopt;
+}
+
+RigFile scaledRigFile(RigFile rig, double factor) {
+  if (!(factor > 0) || !std::isfinite(factor))
+    throw std::invalid_argument("scaledRigFile: the factor must be positive and finite");
+  if (factor == 1.0) return rig;
+  auto scaleCapsule = [factor](RigCapsule& c) {
+    c.a *= factor;
+    c.b *= factor;
+    c.radius_m *= factor;
+  };
+  for (RigBone& bone : rig.bones) {
+    bone.head *= factor;
+    bone.tail *= factor;
+    if (bone.collision) scaleCapsule(*bone.collision);
+    for (RigCapsule& c : bone.collision_parts) scaleCapsule(c);
+  }
+  for (RigHand& hand : rig.hands) {
+    hand.palm_point *= factor;
+    hand.pinch_point *= factor;
+    hand.pinch_gap_m *= factor;
+  }
+  for (RigSite& site : rig.sites) site.offset_m *= factor;
+  if (rig.chair) rig.chair->seat_height_m *= factor;
+  rig.stature_m *= factor;
+  return rig;
 }
 
 }  // namespace intent::app

@@ -141,4 +141,11 @@ RigFile parseRigFile(std::string_view text, const std::string& file,
 // The rig file that ships with a model (`human.glb` -> `human.rig.yaml` beside it), if any.
 std::optional<std::filesystem::path> rigFileFor(const std::filesystem::path& model);
 
+// The rig scaled by `factor` (a human actor's uniform `scale`/`units`, issue 15), as its model is
+// scaled at import: every length (bone heads and tails, capsules and their radii, the hands'
+// palm and pinch points and pinch gap, sites, the chair's seat height, the stature) times
+// `factor`; angles, limits, axes and directions unchanged. factor must be positive and finite
+// (std::invalid_argument otherwise).
+RigFile scaledRigFile(RigFile rig, double factor);
+
 }  // namespace intent::app

@@ -53,7 +53,7 @@ struct ActorSpec {
   // Robots: the URDF as the compiler parsed it, so later stages do not parse it again.
   std::shared_ptr<const UrdfRobot> robot;
   std::string seat_prop;                          // the prop it sits on; empty if none
-  double scale = 1.0;  // humans: uniform `scale`/`units` (only 1 is supported yet); robots 1
+  double scale = 1.0;  // humans: uniform `scale`/`units` (model and rig file alike); robots 1
   Eigen::Vector3d size_m = Eigen::Vector3d::Zero();  // humans: bounding-box size [m]
   std::map<std::string, std::string> bone_names;  // humanoid (VRM) name -> asset bone
 };

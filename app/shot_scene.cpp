@@ -186,7 +186,10 @@ ShotScene loadShotScene(const Shot& shot) {
   sources.prop = [&](size_t i) {
     return loadOrReport(shot.props[i].asset, shot.props[i].where, shot.props[i].scale);
   };
-  sources.actor = [&](size_t i) { return loadOrReport(shot.actors[i].asset, shot.actors[i].where); };
+  sources.actor = [&](size_t i) {
+    return loadOrReport(shot.actors[i].asset, shot.actors[i].where,
+                        Eigen::Vector3d::Constant(shot.actors[i].scale));
+  };
   sources.object = [&](size_t i) {
     return loadOrReport(shot.objects[i].asset, shot.objects[i].where,
                         Eigen::Vector3d::Constant(shot.objects[i].scale));

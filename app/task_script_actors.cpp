@@ -50,16 +50,25 @@ void Compiler::compileActor(const Entry& entry) {
   if (!f.has("asset") && !f.has("urdf"))
     fail(entry.body, what + " needs 'asset' (a skinned humanoid) or 'urdf' (a robot)");
   const bool human = f.has("asset");
+  if (!human && (f.has("scale") || f.has("units")))
+    fail(f.keyNode(f.has("scale") ? "scale" : "units"),
+         what + " is a URDF robot, in URDF's metres: scale its meshes with the URDF's own "
+                "<mesh scale=\"...\">");
   if (human) {
     actor.asset = readFile(f.get("asset"), "asset of " + what, AssetKind::kModel);
+    // Uniform (a skinned rig must not be sheared); the model and its rig file are scaled
+    // alike, once: the model at import, the rig by scaledRigFile (also in buildHumanActor).
+    actor.scale = readScale(f, what, "a skinned rig must not be sheared").x();
     std::vector<std::string> nodes;
-    if (const auto model = cachedModel(actor.asset); model && !model->skins.empty())
+    if (const auto model = cachedModel(actor.asset, Eigen::Vector3d::Constant(actor.scale));
+        model && !model->skins.empty())
       for (const engine::Node& node : model->nodes) nodes.push_back(node.name);
     skeleton_nodes_[entry.name] = std::move(nodes);
     // A rig file beside the asset states its DOFs, limits and hand postures; its errors
     // point into it.
     const fs::path shown = (folder_ / f.get("asset").Scalar()).lexically_normal();
-    if (const auto rig = rigFileFor(shown)) rigs_[entry.name] = readRigFile(*rig);
+    if (const auto rig = rigFileFor(shown))
+      rigs_[entry.name] = scaledRigFile(readRigFile(*rig), actor.scale);
   } else {
     actor.urdf = readFile(f.get("urdf"), "urdf of " + what, AssetKind::kUrdf);
     // The URDF reader the planner's robot comes from (app/urdf.hpp) must accept it too; its
@@ -71,20 +80,9 @@ void Compiler::compileActor(const Entry& entry) {
     actor.robot = std::make_shared<const UrdfRobot>(robot);
   }
   actor.world_from_base = readPlacement(f, "position");
-  if (!human && (f.has("scale") || f.has("units")))
-    fail(f.keyNode(f.has("scale") ? "scale" : "units"),
-         what + " is a URDF robot, in URDF's metres: scale its meshes with the URDF's own "
-                "<mesh scale=\"...\">");
-  if (human) {
-    actor.scale = readScale(f, what, "a skinned rig must not be sheared").x();
-    if (std::abs(actor.scale - 1.0) > 1e-12)
-      fail(f.keyNode(f.has("scale") ? "scale" : "units"),
-           what + " is scaled by " + formatNumber(actor.scale) +
-               ": scaling a human is not supported yet (its rig's kinematics and limits are "
-               "in the asset's metres); use a model of the right size");
-    reportSize(what, actor.asset, Eigen::Vector3d::Ones(), actor.where, actor.size_m, false,
-               true);
-  }
+  if (human)
+    reportSize(what, actor.asset, Eigen::Vector3d::Constant(actor.scale), actor.where,
+               actor.size_m, false, true);
 
   if (f.has("seat")) {
     if (!human) fail(f.keyNode("seat"), what + " is a robot: only humans sit on a seat");
