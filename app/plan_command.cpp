@@ -164,7 +164,7 @@ PlannedShot planShot(const fs::path& script, std::uint64_t seed, double time_lim
   }
   if (planned.plan.status.ok()) {
     stage("time");
-    planner::TimingSettings timing;
+    planner::TimingSettings timing = planned.loaded.shot.timing;  // the script's `timing:`
     timing.fps = planned.loaded.shot.fps;
     // The objects' Fitts widths, as timePlan(plan, problem, ...) takes them for render/export.
     timing.object_width_m = planner::objectWidths(planned.problem);

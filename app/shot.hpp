@@ -14,6 +14,7 @@
 
 #include "app/diagnostic.hpp"
 #include "planner/manipulation/grasp.hpp"
+#include "planner/motion/timing_settings.hpp"
 
 namespace intent::app {
 
@@ -142,6 +143,9 @@ struct Shot {
   std::vector<SiteSpec> sites;
   std::vector<TaskSpec> tasks;        // run in order
   std::vector<ShotWarning> warnings;  // printed by `intent check -v`
+  // The script's `timing:` coefficients over docs/timing.md's defaults (fps and the objects'
+  // widths are filled in by whoever times the plan: app::timingSettingsFor).
+  planner::TimingSettings timing;
 };
 
 }  // namespace intent::app

@@ -56,7 +56,7 @@ void checkPlanFits(const planner::ManipulationPlan& plan,
 
 planner::TimingSettings timingSettingsFor(const Shot& shot,
                                           const planner::ManipulationProblem& problem) {
-  planner::TimingSettings timing;
+  planner::TimingSettings timing = shot.timing;  // the script's `timing:` over the defaults
   timing.fps = shot.fps;
   timing.object_width_m = planner::objectWidths(problem);
   return timing;

@@ -46,8 +46,8 @@ struct ShotMotion {
   engine::Animation animation;  // bindMotion(scene, humans, problem, motion)
 };
 
-// The timing settings of a shot: the defaults of docs/timing.md at the shot's fps, with the
-// problem's objects' Fitts target widths (planner::objectWidths).
+// The timing settings of a shot: the script's `timing:` over docs/timing.md's defaults, at the
+// shot's fps, with the problem's objects' Fitts target widths (planner::objectWidths).
 planner::TimingSettings timingSettingsFor(const Shot& shot,
                                           const planner::ManipulationProblem& problem);
 

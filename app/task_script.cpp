@@ -40,7 +40,8 @@ Shot Compiler::compile(std::string_view text_view) {
 
   const Fields top(
       *this, root, "the task script",
-      {"name", "description", "fps", "camera", "props", "actors", "objects", "sites", "tasks"});
+      {"name", "description", "fps", "camera", "props", "actors", "objects", "sites", "tasks",
+       "timing"});
 
   shot_.script = fs::absolute(display_).lexically_normal();
   shot_.name = display_.stem().string();
@@ -80,6 +81,7 @@ Shot Compiler::compile(std::string_view text_view) {
   for (const Entry& e : objects) compileObject(e);
   for (const Entry& e : sites) compileSite(e);
   if (top.has("camera")) compileCamera(top.get("camera"));
+  if (top.has("timing")) compileTiming(top.get("timing"));
 
   if (top.has("tasks")) {
     const YAML::Node tasks = top.get("tasks");

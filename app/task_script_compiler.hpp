@@ -94,6 +94,10 @@ class Compiler : public ScriptReader {
   void compileRest(const Fields& f, const Entry& entry, ActorSpec& actor);
   GraspEffectorCatalogue effectorCatalogue() const;
 
+  // --- timing (task_script_timing.cpp) ------------------------------------------------------
+  // The `timing:` block: the human timing law's coefficients (docs/timing.md) into shot_.timing.
+  void compileTiming(const YAML::Node& node);
+
   // --- tasks (task_script_tasks.cpp) --------------------------------------------------------
   void compileTask(const YAML::Node& node);
   TaskClause parseSentence(const YAML::Node& node) const;
