@@ -79,6 +79,7 @@ Shot Compiler::compile(std::string_view text_view) {
   for (const Entry& e : props) compileProp(e);
   for (const Entry& e : actors) compileActor(e);
   for (const Entry& e : objects) compileObject(e);
+  warnScaledHands();
   for (const Entry& e : sites) compileSite(e);
   if (top.has("camera")) compileCamera(top.get("camera"));
   if (top.has("timing")) compileTiming(top.get("timing"));

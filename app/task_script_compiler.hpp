@@ -88,6 +88,8 @@ class Compiler : public ScriptReader {
   std::optional<ModelFacts> reportSize(const std::string& what, const std::filesystem::path& asset,
                   const Eigen::Vector3d& scale, const SourceLocation& where,
                   Eigen::Vector3d& size_m, bool acted_on_object, bool actor);
+  // Warns about hand grasp sets used by a scaled human (made for the rig's unscaled hand).
+  void warnScaledHands();
 
   // --- actors (task_script_actors.cpp) ------------------------------------------------------
   void compileActor(const Entry& entry);

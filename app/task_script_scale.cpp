@@ -114,4 +114,32 @@ std::optional<ModelFacts> Compiler::reportSize(const std::string& what,
   return facts;
 }
 
+void Compiler::warnScaledHands() {
+  // A grasp set's hand poses are made for the rig's hand as the rig file gives it: a scaled
+  // human's hand is bigger or smaller about its bone, so its pads land (scale - 1) x their
+  // distance from the hand bone off the poses (about 4 mm at 1.05 for a pinch). Not refused -
+  // a few percent may still hold - but said (intent check -v).
+  for (const ActorSpec& actor : shot_.actors) {
+    if (!actor.urdf.empty() || std::abs(actor.scale - 1.0) < 1e-9) continue;
+    for (const ObjectSpec& object : shot_.objects) {
+      int hand_grasps = 0;
+      for (const planner::Grasp& grasp : object.grasp_set.grasps)
+        for (const planner::GraspEffector& e : grasp.effectors)
+          if (e.effector == "left_hand" || e.effector == "right_hand") {
+            ++hand_grasps;
+            break;
+          }
+      if (hand_grasps == 0) continue;
+      shot_.warnings.push_back(
+          {actor.where, "actor '" + actor.name + "' is scaled by " + formatNumber(actor.scale) +
+                            ", but the " + std::to_string(hand_grasps) + " hand grasps of '" +
+                            object.grasps.filename().string() +
+                            "' are made for its unscaled hand: their finger pads are off by " +
+                            formatNumber(std::abs(actor.scale - 1.0) * 100) +
+                            "% of their distance from the hand bone, so grasps may miss or press "
+                            "into the object; make the grasp set for the scaled hand"});
+    }
+  }
+}
+
 }  // namespace intent::app::script

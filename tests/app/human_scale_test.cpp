@@ -14,10 +14,12 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <sstream>
 #include <string>
 
 #include "app/bind.hpp"
 #include "app/human_model.hpp"
+#include "app/plan_command.hpp"
 #include "app/loaded_shot.hpp"
 #include "app/planning_world.hpp"
 #include "app/rig_file.hpp"
@@ -267,6 +269,42 @@ TEST(HumanScale, ActorsOutsideAPersonsHeightAreWarnedAbout) {
   EXPECT_EQ(warnings("tiny", ", units: cm"), 1);   // 1/100 of the asset
   EXPECT_EQ(warnings("small", ", scale: 0.3"), 1);  // under 0.5 m
   EXPECT_EQ(warnings("giant", ", scale: 2.5"), 1);  // over 3 m
+}
+
+// place_glasses (the shipped scene that plans) with its human scaled: the script written with
+// absolute asset paths and `scale` on the human.
+std::string scaledPlaceGlasses(const std::string& scale) {
+  std::ifstream in(kAssets / "tasks" / "place_glasses.yaml");
+  std::ostringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  for (size_t at = yaml.find("../"); at != std::string::npos; at = yaml.find("../", at))
+    yaml.replace(at, 3, kAssets.string() + "/");
+  const std::string rest = "    rest: arms_out\n";
+  yaml.replace(yaml.find(rest), rest.size(), rest + "    scale: " + scale + "\n");
+  const fs::path dir = fs::temp_directory_path() / "intent_human_scale_place_glasses";
+  fs::create_directories(dir);
+  const fs::path script = dir / ("place_glasses_" + scale + ".yaml");
+  std::ofstream(script) << yaml;
+  return script.string();
+}
+
+// A scaled human still plans place_glasses (its grasp set is made for the unscaled hand: at
+// 1.03 the pinch pads are ~2.5 mm off and the grasps still hold; from 1.04 none is feasible,
+// docs/task-scripts.md), and check says the set was made for the unscaled hand.
+TEST(HumanScale, AScaledHumanPlansPlaceGlassesAndIsToldAboutItsGraspSet) {
+  const PlannedShot planned = planShot(scaledPlaceGlasses("1.03"), 1, 60.0);
+  ASSERT_TRUE(planned.plan.status.ok()) << planned.plan.status.message;
+  EXPECT_DOUBLE_EQ(planned.loaded.shot.actors[0].scale, 1.03);
+  EXPECT_EQ(planned.plan.events.size(), 2u);  // the grasp and the release
+  auto handWarnings = [](const Shot& shot) {
+    int n = 0;
+    for (const auto& w : shot.warnings)
+      n += w.message.find("are made for its unscaled hand") != std::string::npos;
+    return n;
+  };
+  EXPECT_EQ(handWarnings(planned.loaded.shot), 1);
+  EXPECT_EQ(handWarnings(compileTaskScript(kAssets / "tasks" / "place_glasses.yaml")), 0);
 }
 
 }  // namespace
