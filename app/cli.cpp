@@ -13,6 +13,7 @@
 #include "app/diagnostic.hpp"
 #include "app/did_you_mean.hpp"
 #include "app/export_command.hpp"
+#include "app/grasps_command.hpp"
 #include "app/plan_command.hpp"
 #include "app/render_shot.hpp"
 #include "app/shot_motion.hpp"
@@ -38,6 +39,7 @@ const char* const kMainHelp =
     "  plan    plan the script's tasks and write plan.json\n"
     "  export  write the shot as glTF 2.0 (.glb/.gltf) or the skeleton as BVH\n"
     "  render  render the script's scene to PNG frames\n"
+    "  grasps  generate a grasp set for an object model and a hand or gripper\n"
     "\n"
     "options for every command:\n"
     "  -h, --help     show help (intent COMMAND --help for a command's options)\n"
@@ -471,13 +473,15 @@ ExitCode dispatch(const std::vector<std::string>& args, Console& console) {
                    : topic == "render" ? kRenderHelp
                    : topic == "plan"   ? kPlanHelp
                    : topic == "export" ? kExportHelp
+                   : topic == "grasps" ? kGraspsHelp
                                        : kMainHelp);
     return ExitCode::kSuccess;
   }
   if (command == "export") return runExportCommand(rest, console);
+  if (command == "grasps") return runGraspsCommand(rest, console);
   usageError("unknown command '" + command + "'" +
-             didYouMean(command, {"check", "plan", "render", "export", "help"}) +
-             "; commands: check, plan, render, export (see 'intent --help')");
+             didYouMean(command, {"check", "plan", "render", "export", "grasps", "help"}) +
+             "; commands: check, plan, render, export, grasps (see 'intent --help')");
 }
 
 }  // namespace

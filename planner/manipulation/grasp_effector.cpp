@@ -11,6 +11,7 @@ namespace {
 using Eigen::Isometry3d;
 using Eigen::Vector3d;
 constexpr double kFar = std::numeric_limits<double>::infinity();
+constexpr double kMinAdvance_m = 5e-4;  // closeByAdvancement's smallest step (point travel)
 
 double linkDistance(const ContactObject& object, const EffectorLink& link,
                     const Isometry3d& object_from_link) {
@@ -27,7 +28,39 @@ double linkDistance(const ContactObject& object, const EffectorLink& link,
   return d;
 }
 
+// Like linkDistance, but a penetration reads as -kContactResolution_m without measuring its
+// depth: a mesh's depth is sampled over its surface (thousands of insideness tests), while the
+// searches need only the sign. Positive distances are the same exact values.
+double linkClearance(const ContactObject& object, const EffectorLink& link,
+                     const Isometry3d& object_from_link) {
+  constexpr double kCutoff_m = 0.05;
+  double d = kFar;
+  for (const Capsule& c : link.capsules)
+    d = std::min(d, object.capsuleSignedDistance(
+                        {object_from_link * c.a, object_from_link * c.b, c.radius_m}, kCutoff_m));
+  if (link.mesh && d > 0) {
+    const double gap = object.meshDistance(*link.mesh, object_from_link, kCutoff_m);
+    const auto& lv = link.mesh->mesh().vertices;
+    const auto& ov = object.mesh().vertices;
+    const bool inside = gap > 0 && ((!lv.empty() && object.winding(object_from_link * lv[0]) > 0) ||
+                                    (!ov.empty() && link.mesh->winding(object_from_link.inverse() * ov[0]) > 0));
+    d = std::min(d, gap > 0 && !inside ? gap : -kContactResolution_m);
+  }
+  return std::min(d, d < 0 ? -kContactResolution_m : d);
+}
+
 }  // namespace
+
+double linksClearance(const ContactObject& object, const EffectorModel& model,
+                      const EffectorPosture& posture, const Isometry3d& object_from_effector,
+                      const std::vector<int>& links) {
+  const auto world = poseEffector(model, posture, object_from_effector);
+  double d = kFar;
+  for (int i : links)
+    d = std::min(d, linkClearance(object, model.links.at(static_cast<std::size_t>(i)),
+                                  world[static_cast<std::size_t>(i)]));
+  return d;
+}
 
 int EffectorModel::find(const std::string& link) const {
   for (std::size_t i = 0; i < links.size(); ++i)
@@ -63,7 +96,11 @@ std::vector<Isometry3d> poseEffector(const EffectorModel& model, const EffectorP
     Isometry3d x = l.parent_from_link;
     for (const EffectorDof& d : l.dofs) {
       const auto it = posture.find(d.key);
-      if (it != posture.end()) x.rotate(Eigen::AngleAxisd(it->second, d.axis));
+      if (it == posture.end()) continue;
+      if (d.prismatic)
+        x.translate(it->second * d.axis);
+      else
+        x.rotate(Eigen::AngleAxisd(it->second, d.axis));
     }
     local[i] = l.parent < 0 ? x : local[static_cast<std::size_t>(l.parent)] * x;
   }
@@ -169,6 +206,82 @@ bool closeUntilContact(const ContactObject& object, const EffectorModel& model,
         break;
       }
       (d > kContactResolution_m ? clear : hit) = m;
+    }
+    posture[key] = clear;
+    return true;
+  }
+  posture[key] = target;
+  return false;
+}
+
+bool closeByAdvancement(const ContactObject& object, const EffectorModel& model,
+                        EffectorPosture& posture, const Isometry3d& object_from_effector,
+                        const std::string& key, double target) {
+  const std::vector<int> moved = model.movedBy(key);
+  auto distanceAt = [&](double q) {
+    EffectorPosture p = posture;
+    p[key] = q;
+    return linksClearance(object, model, p, object_from_effector, moved);
+  };
+  // How far a point of the moved geometry travels per unit of the DOF: 1 for a slide; for a
+  // rotation at most its distance from the joint's origin (on the axis), which the rotation
+  // does not change. The bound is taken over capsule ends plus radius and mesh vertices.
+  double reach = 1.0;
+  bool prismatic = false;
+  for (int i : moved)
+    for (const EffectorDof& d : model.links[static_cast<std::size_t>(i)].dofs)
+      if (d.key == key) prismatic = d.prismatic;
+  if (!prismatic) {
+    const auto world = poseEffector(model, posture, object_from_effector);
+    int owner = moved.empty() ? 0 : moved.front();  // the link that has the DOF (first in order)
+    const Vector3d origin = world[static_cast<std::size_t>(owner)].translation();
+    reach = 1e-3;
+    for (int i : moved) {
+      const EffectorLink& l = model.links[static_cast<std::size_t>(i)];
+      const Isometry3d& x = world[static_cast<std::size_t>(i)];
+      for (const Capsule& c : l.capsules)
+        reach = std::max({reach, (x * c.a - origin).norm() + c.radius_m,
+                          (x * c.b - origin).norm() + c.radius_m});
+      if (l.mesh)
+        for (const Vector3d& v : l.mesh->mesh().vertices)
+          reach = std::max(reach, (x * v - origin).norm());
+    }
+  }
+  const double start = posture.count(key) ? posture.at(key) : 0.0;
+  const double sign = target >= start ? 1.0 : -1.0;
+  double a = start;
+  double d = distanceAt(a);
+  if (d <= kContactResolution_m) {
+    posture[key] = a;  // already touching (or inside): it cannot close further
+    return true;
+  }
+  for (int iteration = 0; iteration < 10000; ++iteration) {
+    if (sign * (target - a) <= 0) break;
+    // At most the distance (capped where distances are exact), at least kMinAdvance_m of
+    // travel: a smaller gap (sliding past a face) would crawl, and a step of 0.5 mm cannot pass
+    // through a part together with a pad, both thicker than that; a step that lands inside is
+    // bisected back.
+    const double step = std::max(std::min(d, 0.05), kMinAdvance_m) / reach;
+    const double b = sign * (target - a) > step ? a + sign * step : target;
+    const double db = distanceAt(b);
+    if (db > kContactResolution_m) {
+      a = b;
+      d = db;
+      continue;
+    }
+    if (db >= 0) {
+      posture[key] = b;
+      return true;
+    }
+    double clear = a, hit = b;  // bisection on the DOF between clear and penetrating
+    for (int it = 0; it < 60; ++it) {
+      const double m = 0.5 * (clear + hit);
+      const double dm = distanceAt(m);
+      if (dm >= 0 && dm <= kContactResolution_m) {
+        clear = m;
+        break;
+      }
+      (dm > kContactResolution_m ? clear : hit) = m;
     }
     posture[key] = clear;
     return true;

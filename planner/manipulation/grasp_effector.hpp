@@ -17,16 +17,18 @@
 
 namespace intent::planner {
 
-// One rotational DOF of a link, about an axis fixed in the link's frame.
+// One DOF of a link, about (revolute) or along (prismatic) an axis fixed in the link's frame.
 struct EffectorDof {
   std::string key;  // posture key ("indexProximal", "finger1_joint")
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  // unit, link frame
-  double min_rad = 0.0;                             // lower limit
-  double max_rad = 0.0;                             // upper limit
+  double min_rad = 0.0;                             // lower limit (m for a prismatic DOF)
+  double max_rad = 0.0;                             // upper limit (m for a prismatic DOF)
+  bool prismatic = false;  // true: the link slides by q metres along the axis (URDF prismatic)
 };
 
-// One link: placed on its parent at zero DOF values, then rotated by its DOFs in order
-// (R(axis_1, q_1) R(axis_2, q_2) ...), carrying capsules and/or a collision mesh.
+// One link: placed on its parent at zero DOF values, then moved by its DOFs in order
+// (R(axis_1, q_1) R(axis_2, q_2) ..., a prismatic DOF a translation q axis), carrying capsules
+// and/or a collision mesh.
 struct EffectorLink {
   std::string name;                                                    // bone or link name
   int parent = -1;                                                     // index; parents first
@@ -73,6 +75,14 @@ double linksSignedDistance(const ContactObject& object, const EffectorModel& mod
                            const Eigen::Isometry3d& object_from_effector,
                            const std::vector<int>& links);
 
+// As linksSignedDistance, but any penetration reads as -kContactResolution_m (its depth is not
+// measured: for a mesh link that costs thousands of insideness tests); positive distances are
+// the same exact values. For searches that only need to know "clear or not".
+double linksClearance(const ContactObject& object, const EffectorModel& model,
+                      const EffectorPosture& posture,
+                      const Eigen::Isometry3d& object_from_effector,
+                      const std::vector<int>& links);
+
 // The resolution of the contact searches below: the found contact lies within this distance
 // (m) of touching, on the side of touching that was asked for.
 inline constexpr double kContactResolution_m = 5e-5;
@@ -94,5 +104,14 @@ double pushUntilContact(const ContactObject& object, const EffectorModel& model,
 bool closeUntilContact(const ContactObject& object, const EffectorModel& model,
                        EffectorPosture& posture, const Eigen::Isometry3d& object_from_effector,
                        const std::string& key, double target, double step_rad = 0.02);
+
+// Like closeUntilContact, by conservative advancement instead of fixed steps: each step moves
+// no point of the links the DOF carries by more than their current distance to the object (at
+// most 5 cm, at least 0.5 mm), so no step can pass through a part together with a pad thicker
+// than that, then bisection to the same resolution. Same contract and result tolerance as
+// closeUntilContact; usually far fewer distance queries.
+bool closeByAdvancement(const ContactObject& object, const EffectorModel& model,
+                        EffectorPosture& posture, const Eigen::Isometry3d& object_from_effector,
+                        const std::string& key, double target);
 
 }  // namespace intent::planner
