@@ -3,7 +3,8 @@
 // built from assets/tasks through app/planning_world (the planner's input in `intent plan`).
 // The peer in the same run: the same enumeration on one thread and split over two threads, each
 // with its own CollisionContext (the answers must agree). One JSON line per (scene, threads).
-// Usage: bench_grasps [REPEATS] (default 20; the median time is reported).
+// Usage: bench_grasps [REPEATS [SCENE]] (default 20 repeats, the median time is reported; SCENE
+// runs that scene only, e.g. under callgrind, whose instruction counts do not depend on load).
 
 #include <algorithm>
 #include <chrono>
@@ -64,7 +65,9 @@ int main(int argc, char** argv) {
   // place_glasses: the glasses on a table within reach (x = 0.62), where the assignments are
   // actually posed and collision-checked; the shipped glasses_on_head and chess_box tables
   // (x = 0.8) put every grasp out of reach today (docs/manipulation.md "Status").
+  const std::string only = argc > 2 ? argv[2] : "";
   for (const char* name : {"place_glasses", "glasses_on_head", "chess_box"}) {
+    if (!only.empty() && only != name) continue;
     const std::string script = std::string(INTENT_SOURCE_DIR) + "/assets/tasks/" + name + ".yaml";
     const app::LoadedShot loaded = app::loadShot(app::compileTaskScript(script));
     const planner::ManipulationProblem problem = app::buildManipulationProblem(loaded);
