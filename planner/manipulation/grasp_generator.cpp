@@ -1001,6 +1001,7 @@ GeneratedGraspSet generateGraspSet(const TriangleMesh& mesh, const std::string& 
   struct Result {
     std::optional<Grasp> grasp;
     GraspQuality quality;
+    const char* dropped = nullptr;  // the stage that dropped it
   };
   std::vector<Result> results(candidates.size());
   const Vector3d centroid = meshCentroid(mesh);
@@ -1015,15 +1016,27 @@ GeneratedGraspSet generateGraspSet(const TriangleMesh& mesh, const std::string& 
       } catch (const std::exception&) {
         e.reset();  // a DOF the roles name but the model lacks: not this candidate
       }
-      if (!e) return;
+      if (!e) {
+        results[i].dropped = "no room";  // the hand starts inside, or never touches
+        return;
+      }
       g.effectors.push_back(std::move(*e));
     }
     g.grasp_class = static_cast<GraspClass>(g.effectors.size());
-    if (!effectorsApart(effectors, g)) return;
-    if (!checkGeneratedGrasp(object, effectors, g, tol).ok) return;
+    if (!effectorsApart(effectors, g)) {
+      results[i].dropped = "effectors touch";
+      return;
+    }
+    if (!checkGeneratedGrasp(object, effectors, g, tol).ok) {
+      results[i].dropped = "physical check";
+      return;
+    }
     const GraspQuality q = graspQuality(object, effectors, g, centroid, tol, options.friction);
-    if (q.resisted < options.min_resisted) return;
-    results[i] = {std::move(g), q};
+    if (q.resisted < options.min_resisted) {
+      results[i].dropped = "quality";
+      return;
+    }
+    results[i] = {std::move(g), q, nullptr};
   };
   const int threads = std::max(1, options.threads);
   std::vector<std::thread> pool_threads;
@@ -1078,6 +1091,7 @@ GeneratedGraspSet generateGraspSet(const TriangleMesh& mesh, const std::string& 
   for (std::size_t i = 0; i < candidates.size(); ++i) {
     ++out.candidates[candidates[i].family];
     if (results[i].grasp) ++out.kept[candidates[i].family];
+    if (results[i].dropped) ++out.dropped[candidates[i].family + ": " + results[i].dropped];
     if (out.heavy && results[i].grasp && results[i].grasp->effectors.size() == 1) continue;
     add(results[i]);
   }

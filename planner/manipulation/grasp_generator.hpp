@@ -107,6 +107,8 @@ struct GeneratedGraspSet {
   GraspSet set;                                  // ids 0..n-1; object = options' name
   std::vector<GraspQuality> quality;             // per grasp, same order
   std::map<std::string, int> candidates, kept;   // per family: made and tried / kept
+  std::map<std::string, int> dropped;  // "family: stage" -> count (no room, effectors touch,
+                                       // physical check, quality)
   std::string reason;  // why the set is empty (or why a family is missing), for the user
   std::string rule;    // one line describing what was generated (the files' `rule`)
   bool heavy = false;  // too large or heavy-looking for one hand (one-arm grasps left out)
