@@ -124,7 +124,9 @@ RenderReport renderShot(const Shot& shot, const ShotScene& scene,
     throw InputError({}, "nothing to write: give an output folder, a video or a contact sheet");
 
   // Everything that can fail on input or on this machine happens before a file exists.
-  engine::Renderer renderer(renderSettings(request.quality, request.width, request.height));
+  engine::RenderSettings settings = renderSettings(request.quality, request.width, request.height);
+  settings.static_layer = request.static_layer;
+  engine::Renderer renderer(settings);
   std::vector<engine::ModelHandle> handles;
   for (const engine::ShotInstance& instance : scene.instances)
     handles.push_back(renderer.upload(scene.models[static_cast<size_t>(instance.model)]));

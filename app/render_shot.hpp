@@ -35,6 +35,9 @@ struct RenderRequest {
   std::filesystem::path video;          // H.264 .mp4 of the frames; empty = none
   std::filesystem::path contact_sheet;  // PNG grid of evenly spaced frames; empty = none
   int contact_sheet_frames = 12;        // thumbnails on the sheet
+  // engine::RenderSettings::static_layer: draw the still instances once per shot (the same
+  // pixels); false redraws everything every frame (tests compare the two).
+  bool static_layer = true;
 };
 
 // What a render did.

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstring>
+#include <limits>
 #include <optional>
 #include <string>
 #include <unordered_map>
@@ -80,6 +81,11 @@ struct GpuMesh {
   int skin = -1;
   bool closed = false;                               // watertight: back faces culled
   Eigen::Vector3f centre = Eigen::Vector3f::Zero();  // of its bounds, mesh space
+  Eigen::AlignedBox3f box;                           // of its vertices, mesh space
+  // Skinned meshes: per joint (index into the skin's joints), the box of the vertices that
+  // joint weights, in the joint's own bind space (inverse_bind x p). A skinned vertex is a
+  // convex combination of its joints' images, so the posed joints' boxes bound the mesh.
+  std::vector<std::pair<int, Eigen::AlignedBox3f>> joint_boxes;
 };
 
 // True when every edge of the triangle list is shared by exactly two triangles that run
@@ -154,6 +160,12 @@ struct Renderer::Impl {
   GLint ssbo_alignment = 256;
   std::vector<std::unique_ptr<GpuModel>> models;
   std::optional<StillKey> still_key;  // what still_shadow_map holds, if anything
+  // The static layer: colour and depth of the still opaque instances and the ground, shaded
+  // with the still casters' shadows only, for one camera; restored at the start of each frame.
+  GlFramebuffer static_fbo;
+  GlRenderbuffer static_color, static_depth;
+  std::optional<StillKey> static_key;  // camera, light and still poses static_fbo holds
+  float static_floor_z = 0;            // lowest point of any still receiver (or the ground)
   GLenum front_face = GL_CCW;         // this pass's winding of front faces (unmirrored)
 
   // Per frame: each instance's node transforms and the offset of its joint matrices.
@@ -171,6 +183,11 @@ struct Renderer::Impl {
                 ShaderProgram& program, bool depth_only);
   void drawShadowCasters(const Scene& scene, bool still, const Eigen::Matrix4f& light_clip);
   void drawShadowMap(const Scene& scene, const Eigen::Matrix4f& light_clip);
+  void drawOpaque(const Scene& scene, int which);  // which: 0 still, 1 moving, 2 all
+  void drawGround(float fade, const Eigen::Vector2f& centre);
+  Eigen::AlignedBox3f casterBounds(const SceneInstance& instance, size_t index) const;
+  bool movingShadowRect(const Scene& scene, const Eigen::Vector3f& light_to, float margin_m,
+                        const Eigen::Matrix4f& clip_from_world, int rect[4]) const;
 };
 
 Renderer::Impl::Impl(const RenderSettings& s) : settings(s) {
@@ -213,15 +230,23 @@ void Renderer::Impl::createTargets() {
   samples = std::clamp(settings.msaa_samples, 1, std::max(1, static_cast<int>(max_samples)));
   const int w = settings.width, h = settings.height;
 
-  msaa_color = GlRenderbuffer::create();
-  msaa_depth = GlRenderbuffer::create();
-  glNamedRenderbufferStorageMultisample(msaa_color.get(), samples, GL_SRGB8_ALPHA8, w, h);
-  glNamedRenderbufferStorageMultisample(msaa_depth.get(), samples, GL_DEPTH_COMPONENT24, w, h);
-  msaa_fbo = GlFramebuffer::create();
-  glNamedFramebufferRenderbuffer(msaa_fbo.get(), GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
-                                 msaa_color.get());
-  glNamedFramebufferRenderbuffer(msaa_fbo.get(), GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
-                                 msaa_depth.get());
+  // One sample: plain (not multisampled) targets, read back directly without a resolve.
+  auto colour_depth = [&](GlRenderbuffer& color, GlRenderbuffer& depth, GlFramebuffer& fbo) {
+    color = GlRenderbuffer::create();
+    depth = GlRenderbuffer::create();
+    if (samples > 1) {
+      glNamedRenderbufferStorageMultisample(color.get(), samples, GL_SRGB8_ALPHA8, w, h);
+      glNamedRenderbufferStorageMultisample(depth.get(), samples, GL_DEPTH_COMPONENT24, w, h);
+    } else {
+      glNamedRenderbufferStorage(color.get(), GL_SRGB8_ALPHA8, w, h);
+      glNamedRenderbufferStorage(depth.get(), GL_DEPTH_COMPONENT24, w, h);
+    }
+    fbo = GlFramebuffer::create();
+    glNamedFramebufferRenderbuffer(fbo.get(), GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color.get());
+    glNamedFramebufferRenderbuffer(fbo.get(), GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth.get());
+  };
+  colour_depth(msaa_color, msaa_depth, msaa_fbo);
+  if (settings.static_layer) colour_depth(static_color, static_depth, static_fbo);
 
   resolve_color = GlRenderbuffer::create();
   glNamedRenderbufferStorage(resolve_color.get(), GL_SRGB8_ALPHA8, w, h);
@@ -289,6 +314,7 @@ GpuMesh Renderer::Impl::uploadMesh(const Mesh& mesh) {
   Eigen::AlignedBox3f box;
   for (const auto& p : mesh.positions) box.extend(p);
   if (!box.isEmpty()) out.centre = box.center();
+  out.box = box;
   out.material = mesh.material;
   out.node = mesh.node;
   out.skin = mesh.skin;
@@ -394,15 +420,26 @@ void Renderer::Impl::drawMesh(const SceneInstance& instance, size_t instance_ind
                                : white_texture.get());
   }
   // Closed meshes cull their back faces; a mirrored placement flips their winding.
+  const bool mirrored = world_from_mesh.topLeftCorner<3, 3>().determinant() < 0;
+  glFrontFace(mirrored == (front_face == GL_CCW) ? GL_CW : GL_CCW);
+  glBindVertexArray(mesh.vao.get());
   if (mesh.closed) {
     glEnable(GL_CULL_FACE);
-    const bool mirrored = world_from_mesh.topLeftCorner<3, 3>().determinant() < 0;
-    glFrontFace(mirrored == (front_face == GL_CCW) ? GL_CW : GL_CCW);
-  } else {
+    glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
+  } else if (depth_only) {
     glDisable(GL_CULL_FACE);
+    glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
+  } else {
+    // Open meshes are two-sided: front faces first, then back faces, so the back faces a
+    // front face hides (most of a character's clothes and skin) fail the depth test before
+    // they are shaded. The nearest face wins either way: the same pixels as one two-sided draw.
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
+    glCullFace(GL_FRONT);
+    glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
+    glCullFace(GL_BACK);
   }
-  glBindVertexArray(mesh.vao.get());
-  glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
 }
 
 void Renderer::Impl::drawShadowCasters(const Scene& scene, bool still,
@@ -438,21 +475,116 @@ void Renderer::Impl::drawShadowMap(const Scene& scene, const Eigen::Matrix4f& li
     for (const Eigen::Affine3f& n : instance.node_transforms)
       key.numbers.insert(key.numbers.end(), n.data(), n.data() + 16);
   }
-  const bool any_still = !key.numbers.empty();
-  if (any_still && !(still_key && *still_key == key)) {
+  // (Kept even without still casters - then cleared - since the static layer is lit by it.)
+  if (!(still_key && *still_key == key)) {
     glBindFramebuffer(GL_FRAMEBUFFER, still_shadow_fbo.get());
     glClear(GL_DEPTH_BUFFER_BIT);
     drawShadowCasters(scene, true, light_clip);
     still_key = key;
   }
   glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo.get());
-  if (any_still)
-    glCopyImageSubData(still_shadow_map.get(), GL_TEXTURE_2D, 0, 0, 0, 0, shadow_map.get(),
-                       GL_TEXTURE_2D, 0, 0, 0, 0, size, size, 1);
-  else
-    glClear(GL_DEPTH_BUFFER_BIT);
+  glCopyImageSubData(still_shadow_map.get(), GL_TEXTURE_2D, 0, 0, 0, 0, shadow_map.get(),
+                     GL_TEXTURE_2D, 0, 0, 0, 0, size, size, 1);
   drawShadowCasters(scene, false, light_clip);
   glDisable(GL_POLYGON_OFFSET_FILL);
+}
+
+void Renderer::Impl::drawOpaque(const Scene& scene, int which) {
+  for (size_t i = 0; i < scene.instances.size(); ++i) {
+    const SceneInstance& instance = scene.instances[i];
+    if ((which == 0 && !instance.still) || (which == 1 && instance.still)) continue;
+    const GpuModel& model = *models.at(static_cast<size_t>(instance.model));
+    for (size_t m = 0; m < model.meshes.size(); ++m) {
+      const GpuMesh& mesh = model.meshes[m];
+      const Surface surface = surfaceOf(model, mesh, instance);
+      if (surface == Surface::kBlend) continue;
+      drawMesh(instance, i, m, programs[mesh.skin >= 0 ? 1 : 0][static_cast<int>(surface)], false);
+    }
+  }
+}
+
+void Renderer::Impl::drawGround(float fade, const Eigen::Vector2f& centre) {
+  ShaderProgram& g = ground_program;
+  g.set("u_height", settings.ground_height_m);
+  g.set("u_centre", centre);
+  g.set("u_half_size", fade);
+  g.set("u_fade_radius", fade);
+  g.set("u_background", settings.background);
+  glUseProgram(g.id());
+  glBindVertexArray(empty_vao.get());
+  glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+}
+
+Eigen::AlignedBox3f Renderer::Impl::casterBounds(const SceneInstance& instance,
+                                                 size_t index) const {
+  // Conservative, without skinning a vertex: each static mesh's box under its node, each
+  // skinned mesh's per-joint boxes under their posed joints.
+  Eigen::AlignedBox3f box;
+  const GpuModel& model = *models.at(static_cast<size_t>(instance.model));
+  const std::vector<Eigen::Affine3f>& nodes = frame_nodes[index];
+  auto add = [&](const Eigen::AlignedBox3f& local, const Eigen::Affine3f& to_world) {
+    if (local.isEmpty()) return;
+    for (int c = 0; c < 8; ++c)
+      box.extend(to_world * local.corner(static_cast<Eigen::AlignedBox3f::CornerType>(c)));
+  };
+  for (const GpuMesh& mesh : model.meshes) {
+    if (surfaceOf(model, mesh, instance) == Surface::kBlend) continue;  // casts no shadow
+    if (mesh.skin < 0) {
+      add(mesh.box, instance.world_from_model * nodes[static_cast<size_t>(mesh.node)]);
+      continue;
+    }
+    const Skin& skin = model.cpu.skins[static_cast<size_t>(mesh.skin)];
+    for (const auto& [joint, joint_box] : mesh.joint_boxes)
+      add(joint_box,
+          instance.world_from_model * nodes[static_cast<size_t>(skin.joints[static_cast<size_t>(joint)])]);
+  }
+  return box;
+}
+
+bool Renderer::Impl::movingShadowRect(const Scene& scene, const Eigen::Vector3f& light_to,
+                                      float margin_m, const Eigen::Matrix4f& clip_from_world,
+                                      int rect[4]) const {
+  // The screen rectangle of the volumes the moving casters' shadows can reach: each moving
+  // caster's box, grown by the PCF footprint (margin_m), swept away from the light down to the
+  // lowest still receiver. Outside it, every still surface sees the still casters' shadow only.
+  const int w = settings.width, h = settings.height;
+  float x0 = 1e30f, y0 = 1e30f, x1 = -1e30f, y1 = -1e30f;
+  bool any = false;
+  for (size_t i = 0; i < scene.instances.size(); ++i) {
+    if (scene.instances[i].still) continue;
+    Eigen::AlignedBox3f box = casterBounds(scene.instances[i], i);
+    if (box.isEmpty()) continue;
+    box.min().array() -= margin_m;
+    box.max().array() += margin_m;
+    any = true;
+    for (int c = 0; c < 16; ++c) {
+      Eigen::Vector3f p = box.corner(static_cast<Eigen::AlignedBox3f::CornerType>(c % 8));
+      if (c >= 8) {
+        if (light_to.z() < 0.05f || !std::isfinite(static_floor_z)) {  // shadows without end
+          rect[0] = rect[1] = 0, rect[2] = w, rect[3] = h;
+          return true;
+        }
+        p -= light_to * (std::max(0.0f, p.z() - static_floor_z) / light_to.z());
+      }
+      const Eigen::Vector4f q = clip_from_world * p.homogeneous();
+      if (q.w() <= 1e-4f) {  // behind the camera: the whole frame
+        rect[0] = rect[1] = 0, rect[2] = w, rect[3] = h;
+        return true;
+      }
+      const float x = (q.x() / q.w() * 0.5f + 0.5f) * static_cast<float>(w);
+      const float y = (q.y() / q.w() * 0.5f + 0.5f) * static_cast<float>(h);
+      x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+    }
+  }
+  if (!any) return false;
+  // A few pixels more for the 2x2 quads derivatives are taken over.
+  const int ix0 = std::clamp(static_cast<int>(std::floor(x0)) - 4, 0, w);
+  const int iy0 = std::clamp(static_cast<int>(std::floor(y0)) - 4, 0, h);
+  const int ix1 = std::clamp(static_cast<int>(std::ceil(x1)) + 4, 0, w);
+  const int iy1 = std::clamp(static_cast<int>(std::ceil(y1)) + 4, 0, h);
+  if (ix1 <= ix0 || iy1 <= iy0) return false;
+  rect[0] = ix0, rect[1] = iy0, rect[2] = ix1 - ix0, rect[3] = iy1 - iy0;
+  return true;
 }
 
 Renderer::Renderer(const RenderSettings& settings) : impl_(std::make_unique<Impl>(settings)) {}
@@ -463,7 +595,22 @@ ModelHandle Renderer::upload(const Model& model) {
   gpu->cpu = model;
   for (const TextureImage& image : model.textures)
     gpu->textures.push_back(impl_->uploadTexture(image));
-  for (const Mesh& mesh : model.meshes) gpu->meshes.push_back(impl_->uploadMesh(mesh));
+  for (const Mesh& mesh : model.meshes) {
+    GpuMesh gpu_mesh = impl_->uploadMesh(mesh);
+    if (mesh.skin >= 0 && mesh.skin < static_cast<int>(model.skins.size())) {
+      const Skin& skin = model.skins[static_cast<size_t>(mesh.skin)];
+      std::vector<Eigen::AlignedBox3f> boxes(skin.joints.size());
+      for (size_t v = 0; v < mesh.positions.size(); ++v)
+        for (int k = 0; k < 4; ++k) {
+          const size_t j = mesh.joints[v][k];
+          if (mesh.weights[v][k] <= 0 || j >= boxes.size()) continue;
+          boxes[j].extend((skin.inverse_bind[j] * mesh.positions[v].homogeneous()).head<3>());
+        }
+      for (size_t j = 0; j < boxes.size(); ++j)
+        if (!boxes[j].isEmpty()) gpu_mesh.joint_boxes.emplace_back(static_cast<int>(j), boxes[j]);
+    }
+    gpu->meshes.push_back(std::move(gpu_mesh));
+  }
   checkGl("model upload");
   impl_->models.push_back(std::move(gpu));
   return static_cast<ModelHandle>(impl_->models.size() - 1);
@@ -524,27 +671,25 @@ Image Renderer::render(const Scene& scene, const Camera& camera) {
   glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);
   glDisable(GL_BLEND);
+  glDisable(GL_SCISSOR_TEST);
   r.prepareFrame(scene);
   if (!scene.instances.empty() && r.frame_nodes.size() == scene.instances.size())
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kJointBinding, r.joint_buffer.get());
 
-  // Pass 1: shadow map.
+  // Pass 1: shadow map (the still casters' depth cached, the moving ones drawn over a copy).
   if (shadowed) r.drawShadowMap(scene, light_clip_from_world);
 
-  // Pass 2: lit scene into the multisampled sRGB target, drawn upside down (a Y flip in clip
+  // Pass 2: lit scene into the (multisampled) sRGB target, drawn upside down (a Y flip in clip
   // space, so the winding of front faces flips too): GL then reads rows back top-first.
   const float aspect = static_cast<float>(s.width) / static_cast<float>(s.height);
   Eigen::Matrix4f flip = Eigen::Matrix4f::Identity();
   flip(1, 1) = -1.0f;
   const Eigen::Matrix4f clip_from_world = flip * camera.projection(aspect) * camera.view();
-  glBindFramebuffer(GL_FRAMEBUFFER, r.msaa_fbo.get());
   glViewport(0, 0, s.width, s.height);
   glEnable(GL_FRAMEBUFFER_SRGB);
   r.front_face = GL_CW;
   glCullFace(GL_BACK);
   glClearColor(s.background.x(), s.background.y(), s.background.z(), 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glBindTextureUnit(kShadowUnit, r.shadow_map.get());
   const Eigen::Vector2f texel =
       Eigen::Vector2f::Constant(1.0f / static_cast<float>(std::max(1, s.shadow_map_size)));
   std::vector<ShaderProgram*> lit = {&r.ground_program};
@@ -559,7 +704,79 @@ Image Renderer::render(const Scene& scene, const Camera& camera) {
     p->set("u_shadow_texel", texel);
     p->set("u_shadowed", shadowed ? 1 : 0);
   }
-  // Opaque and cut-out surfaces first; transparent ones are collected for later.
+  const float fade = std::max(8.0f * std::max(0.5f * box.diagonal().norm(), 0.5f),
+                              (camera.position - camera.look_at).norm() * 2.5f);
+  const Eigen::Vector2f ground_centre = camera.look_at.head<2>();
+
+  if (s.static_layer) {
+    // The static layer: still opaque instances and the ground, lit by the still casters'
+    // shadows, rendered once for this camera, light and still poses.
+    StillKey key;
+    key.light_clip_from_world = light_clip_from_world;
+    const Eigen::Matrix4f camera_key = clip_from_world;
+    key.numbers.assign(camera_key.data(), camera_key.data() + 16);
+    key.numbers.insert(key.numbers.end(), camera.position.data(), camera.position.data() + 3);
+    key.numbers.push_back(fade);
+    Eigen::AlignedBox3f still_box;
+    for (const SceneInstance& instance : scene.instances) {
+      if (!instance.still) continue;
+      key.numbers.push_back(static_cast<float>(instance.model));
+      key.numbers.insert(key.numbers.end(), instance.tint.data(), instance.tint.data() + 4);
+      const float* w = instance.world_from_model.data();
+      key.numbers.insert(key.numbers.end(), w, w + 16);
+      for (const Eigen::Affine3f& n : instance.node_transforms)
+        key.numbers.insert(key.numbers.end(), n.data(), n.data() + 16);
+    }
+    if (!(r.static_key && *r.static_key == key)) {
+      for (const SceneInstance& instance : scene.instances)
+        if (instance.still) still_box.extend(bounds(instance));
+      r.static_floor_z = s.ground ? s.ground_height_m : std::numeric_limits<float>::infinity();
+      if (!still_box.isEmpty()) r.static_floor_z = std::min(r.static_floor_z, still_box.min().z());
+      glBindFramebuffer(GL_FRAMEBUFFER, r.static_fbo.get());
+      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+      glBindTextureUnit(kShadowUnit,
+                        shadowed ? r.still_shadow_map.get() : r.shadow_map.get());
+      r.drawOpaque(scene, 0);
+      glDisable(GL_CULL_FACE);
+      if (s.ground) r.drawGround(fade, ground_centre);
+      r.static_key = key;
+    }
+    glCopyImageSubData(r.static_color.get(), GL_RENDERBUFFER, 0, 0, 0, 0, r.msaa_color.get(),
+                       GL_RENDERBUFFER, 0, 0, 0, 0, s.width, s.height, 1);
+    glCopyImageSubData(r.static_depth.get(), GL_RENDERBUFFER, 0, 0, 0, 0, r.msaa_depth.get(),
+                       GL_RENDERBUFFER, 0, 0, 0, 0, s.width, s.height, 1);
+    glBindFramebuffer(GL_FRAMEBUFFER, r.msaa_fbo.get());
+    glBindTextureUnit(kShadowUnit, r.shadow_map.get());
+    r.drawOpaque(scene, 1);
+    // Where the moving casters' shadows may fall, the still receivers are shaded again with
+    // the whole shadow map: the same triangles at the same depths (LEQUAL passes exactly the
+    // surfaces the layer shows), so the pixels equal those of a full redraw.
+    int rect[4];
+    const float margin = 3.0f * 2.0f * radius / static_cast<float>(std::max(1, s.shadow_map_size));
+    if (shadowed && r.movingShadowRect(scene, light_to, margin, clip_from_world, rect)) {
+      glEnable(GL_SCISSOR_TEST);
+      glScissor(rect[0], rect[1], rect[2], rect[3]);
+      glDepthFunc(GL_LEQUAL);
+      glDepthMask(GL_FALSE);
+      r.drawOpaque(scene, 0);
+      glDisable(GL_CULL_FACE);
+      if (s.ground) r.drawGround(fade, ground_centre);
+      glDepthMask(GL_TRUE);
+      glDepthFunc(GL_LESS);
+      glDisable(GL_SCISSOR_TEST);
+    }
+  } else {
+    glBindFramebuffer(GL_FRAMEBUFFER, r.msaa_fbo.get());
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glBindTextureUnit(kShadowUnit, r.shadow_map.get());
+    r.drawOpaque(scene, 2);
+    glDisable(GL_CULL_FACE);
+    // The ground after the meshes: the depth test rejects what they cover before it is shaded.
+    if (s.ground) r.drawGround(fade, ground_centre);
+  }
+  glDisable(GL_CULL_FACE);
+
+  // Transparent surfaces last, farthest first, blended (premultiplied) without writing depth.
   struct Transparent {
     float distance;
     size_t instance, mesh;
@@ -570,35 +787,14 @@ Image Renderer::render(const Scene& scene, const Camera& camera) {
     const GpuModel& model = *r.models.at(static_cast<size_t>(instance.model));
     for (size_t m = 0; m < model.meshes.size(); ++m) {
       const GpuMesh& mesh = model.meshes[m];
-      const Surface surface = r.surfaceOf(model, mesh, instance);
-      const int skinned = mesh.skin >= 0 ? 1 : 0;
-      if (surface == Surface::kBlend) {
-        const Eigen::Affine3f world_from_mesh =
-            mesh.skin >= 0
-                ? instance.world_from_model
-                : instance.world_from_model * r.frame_nodes[i][static_cast<size_t>(mesh.node)];
-        transparent.push_back({(world_from_mesh * mesh.centre - camera.position).norm(), i, m});
-        continue;
-      }
-      r.drawMesh(instance, i, m, r.programs[skinned][static_cast<int>(surface)], false);
+      if (r.surfaceOf(model, mesh, instance) != Surface::kBlend) continue;
+      const Eigen::Affine3f world_from_mesh =
+          mesh.skin >= 0
+              ? instance.world_from_model
+              : instance.world_from_model * r.frame_nodes[i][static_cast<size_t>(mesh.node)];
+      transparent.push_back({(world_from_mesh * mesh.centre - camera.position).norm(), i, m});
     }
   }
-  glDisable(GL_CULL_FACE);
-  // The ground after the meshes: the depth test rejects what they cover before it is shaded.
-  if (s.ground) {
-    ShaderProgram& g = r.ground_program;
-    const float fade = std::max(8.0f * std::max(0.5f * box.diagonal().norm(), 0.5f),
-                                (camera.position - camera.look_at).norm() * 2.5f);
-    g.set("u_height", s.ground_height_m);
-    g.set("u_centre", Eigen::Vector2f(camera.look_at.head<2>()));
-    g.set("u_half_size", fade);
-    g.set("u_fade_radius", fade);
-    g.set("u_background", s.background);
-    glUseProgram(g.id());
-    glBindVertexArray(r.empty_vao.get());
-    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
-  }
-  // Transparent surfaces last, farthest first, blended (premultiplied) without writing depth.
   if (!transparent.empty()) {
     std::stable_sort(
         transparent.begin(), transparent.end(),
@@ -618,15 +814,19 @@ Image Renderer::render(const Scene& scene, const Camera& camera) {
   }
   glDisable(GL_CULL_FACE);
   glFrontFace(GL_CCW);
-  glFinish();
   r.timings.draw_s = secondsSince(start);
 
-  // Pass 3: resolve the samples (in linear space: FRAMEBUFFER_SRGB is on) and read back.
+  // Pass 3: resolve the samples (in linear space: FRAMEBUFFER_SRGB is on) and read back; a
+  // single-sample target is read directly.
   const auto read_start = Clock::now();
-  glBlitNamedFramebuffer(r.msaa_fbo.get(), r.resolve_fbo.get(), 0, 0, s.width, s.height, 0, 0,
-                         s.width, s.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  GLuint read_fbo = r.msaa_fbo.get();
+  if (r.samples > 1) {
+    glBlitNamedFramebuffer(r.msaa_fbo.get(), r.resolve_fbo.get(), 0, 0, s.width, s.height, 0, 0,
+                           s.width, s.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    read_fbo = r.resolve_fbo.get();
+  }
   glDisable(GL_FRAMEBUFFER_SRGB);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, r.resolve_fbo.get());
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, read_fbo);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   Image image(s.width, s.height);
   glReadPixels(0, 0, s.width, s.height, GL_RGB, GL_UNSIGNED_BYTE, image.rgb.data());

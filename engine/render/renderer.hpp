@@ -38,6 +38,10 @@ struct RenderSettings {
   bool ground = true;                               // draw the ground plane
   float ground_height_m = 0.0f;                     // z of the ground plane
   Eigen::Vector3f background{0.60f, 0.64f, 0.70f};  // linear RGB behind everything
+  // Cache the still instances and the ground as a colour + depth layer per camera, and per
+  // frame draw only the moving instances over it (and re-shade the still surfaces where the
+  // moving casters' shadows can fall). Same pixels as drawing everything; false draws all.
+  bool static_layer = true;
 };
 
 // A handle to an uploaded model.
