@@ -304,6 +304,7 @@ bool HumanArmIk::refine(const Eigen::Isometry3d& target, Eigen::VectorXd& q,
   const Eigen::VectorXd& upper = chain_.upperLimits();
   Eigen::Isometry3d pose;
   Eigen::Matrix<double, 6, Eigen::Dynamic> jac;
+  double previous_error = std::numeric_limits<double>::infinity();
   for (iterations = 0;; ++iterations) {
     chain_.tipPoseAndJacobian(q, pose, jac);
     const Eigen::Matrix<double, 6, 1> e = poseError(target, pose);
@@ -311,6 +312,12 @@ bool HumanArmIk::refine(const Eigen::Isometry3d& target, Eigen::VectorXd& q,
         e.tail<3>().norm() <= options_.orientation_tolerance_rad)
       return arm_->withinLimits(q);  // the box and the humeral twist
     if (iterations >= options_.max_refinement_iterations) return false;
+    // Stuck against the limits (HumanArmIkOptions::stall_after_iterations): not converging.
+    const double error = e.head<3>().norm() + e.tail<3>().norm();
+    if (options_.stall_after_iterations > 0 && iterations >= options_.stall_after_iterations &&
+        error > 0.5 * previous_error)
+      return false;
+    previous_error = error;
     // Eq. 3: a (damped) minimum-norm step dq0 plus the 1-D null space n (Eq. 4).
     const Eigen::Matrix<double, 6, 7> j = jac;
     Eigen::JacobiSVD<Eigen::Matrix<double, 6, 7>> svd(j, Eigen::ComputeFullU | Eigen::ComputeFullV);

@@ -28,6 +28,12 @@ struct HumanArmIkOptions {
   SoechtingFlandersSet model = SoechtingFlandersSet::kPointingInTheDark;  // Eq. 2 coefficients
   double swivel_step_rad = 0.0349;          // sweep increment of the swivel angle (2 deg)
   int max_refinement_iterations = 60;       // final-adjustment iterations (§4.3)
+  // Early stop of a final adjustment that is stuck (0 = never): from this iteration on, a step
+  // that does not halve the pose error ends it unsolved. Near an answer the adjustment is
+  // Newton's method and halves the error every step (every success on the shipped scenes took
+  // at most 7 iterations); one that no longer does is held by the joint limits and would run to
+  // max_refinement_iterations unsolved (bench_grasps: 97% of the grasp-assignment time).
+  int stall_after_iterations = 20;
   double position_tolerance_m = 1e-9;       // exactness of the final hand position
   double orientation_tolerance_rad = 1e-9;  // exactness of the final hand orientation
 };
