@@ -8,6 +8,7 @@
 
 #include "app/diagnostic.hpp"
 #include "app/did_you_mean.hpp"
+#include "app/render_shot.hpp"
 #include "app/shot_motion.hpp"
 #include "engine/export/bvh_writer.hpp"
 #include "engine/export/gltf_writer.hpp"
@@ -175,13 +176,10 @@ ExitCode runExportCommand(const std::vector<std::string>& args, Console& console
   engine::GltfExportSettings settings;
   settings.keys = request.keys;
   settings.scene_name = shot.name;
-  if (shot.camera) {
-    engine::Camera camera;
-    camera.position = shot.camera->position.cast<float>();
-    camera.look_at = shot.camera->look_at.cast<float>();
-    camera.vertical_fov_rad = static_cast<float>(shot.camera->vertical_fov_rad);
-    settings.camera = camera;
-  }
+  // The camera `intent render` draws through: the script's, else the default framing of the
+  // whole motion (app/render_shot.hpp), at the render's default 1280x720 aspect.
+  settings.aspect = 1280.0f / 720.0f;
+  settings.camera = shotCamera(shot, shotBounds(scene, animation), settings.aspect);
   const engine::GltfExportReport report =
       engine::writeGltf(request.output, scene.models, scene.instances, animation, settings);
   console.result("intent: wrote " + request.output.string() + " (" + std::to_string(report.bytes) +

@@ -85,7 +85,57 @@ class AnimatedScene {
   engine::Scene frame_;
 };
 
+// World bounds of one instance in its pose (engine::Renderer::bounds without a renderer).
+Eigen::AlignedBox3f instanceBounds(const engine::Model& model,
+                                   const engine::SceneInstance& instance) {
+  Eigen::AlignedBox3f box;
+  const auto local = engine::modelBounds(model, instance.node_transforms.empty()
+                                                    ? engine::Pose(model).worldTransforms()
+                                                    : instance.node_transforms);
+  if (local.isEmpty()) return box;
+  for (int corner = 0; corner < 8; ++corner)
+    box.extend(instance.world_from_model *
+               local.corner(static_cast<Eigen::AlignedBox3f::CornerType>(corner)));
+  return box;
+}
+
 }  // namespace
+
+Eigen::AlignedBox3f shotBounds(const ShotScene& scene, const engine::Animation& animation) {
+  std::vector<engine::ModelHandle> models;
+  for (const engine::ShotInstance& instance : scene.instances) models.push_back(instance.model);
+  AnimatedScene animated(scene, animation, models);
+  const auto modelOf = [&](size_t i) -> const engine::Model& {
+    return scene.models[static_cast<size_t>(scene.instances[i].model)];
+  };
+  Eigen::AlignedBox3f bounds;
+  for (size_t i = 0; i < scene.instances.size(); ++i)
+    if (!animated.moving(i))
+      bounds.extend(instanceBounds(modelOf(i), animated.scene().instances[i]));
+  const int frames = animation.tracks.empty() ? 1 : std::max(1, animation.frame_count);
+  for (int f = 1; f <= frames; ++f) {
+    const engine::Scene& frame = animated.at(f);
+    for (size_t i = 0; i < frame.instances.size(); ++i)
+      if (animated.moving(i)) bounds.extend(instanceBounds(modelOf(i), frame.instances[i]));
+  }
+  return bounds;
+}
+
+engine::Camera shotCamera(const Shot& shot, const Eigen::AlignedBox3f& bounds, float aspect) {
+  engine::Camera camera;
+  if (shot.camera) {
+    camera.position = shot.camera->position.cast<float>();
+    camera.look_at = shot.camera->look_at.cast<float>();
+    camera.vertical_fov_rad = static_cast<float>(shot.camera->vertical_fov_rad);
+    const float distance = (camera.position - camera.look_at).norm();
+    const float radius = 0.5f * bounds.diagonal().norm();
+    camera.near_m = std::max(0.01f, std::min(0.1f, 0.1f * distance));
+    camera.far_m = distance + 40 * std::max(radius, 1.0f);
+  } else {
+    camera = engine::frameBounds(bounds, aspect, Eigen::Vector3f(1.0f, -1.3f, 0.75f));
+  }
+  return camera;
+}
 
 engine::RenderSettings renderSettings(RenderQuality quality, int width, int height) {
   engine::RenderSettings settings;
@@ -134,29 +184,10 @@ RenderReport renderShot(const Shot& shot, const ShotScene& scene,
 
   // Bounds of the whole shot: still instances once, moving ones at every frame (not only the
   // range asked for, so a range frames and lights exactly as the full render does).
-  Eigen::AlignedBox3f shot_bounds;
-  for (size_t i = 0; i < scene.instances.size(); ++i)
-    if (!animated.moving(i)) shot_bounds.extend(renderer.bounds(animated.scene().instances[i]));
-  for (int f = 1; f <= (still ? 1 : shot_frames); ++f) {
-    const engine::Scene& frame = animated.at(f);
-    for (size_t i = 0; i < frame.instances.size(); ++i)
-      if (animated.moving(i)) shot_bounds.extend(renderer.bounds(frame.instances[i]));
-  }
+  const Eigen::AlignedBox3f shot_bounds = shotBounds(scene, animation);
   animated.scene().light_bounds = shot_bounds;
-
-  engine::Camera camera;
   const float aspect = static_cast<float>(request.width) / static_cast<float>(request.height);
-  if (shot.camera) {
-    camera.position = shot.camera->position.cast<float>();
-    camera.look_at = shot.camera->look_at.cast<float>();
-    camera.vertical_fov_rad = static_cast<float>(shot.camera->vertical_fov_rad);
-    const float distance = (camera.position - camera.look_at).norm();
-    const float radius = 0.5f * shot_bounds.diagonal().norm();
-    camera.near_m = std::max(0.01f, std::min(0.1f, 0.1f * distance));
-    camera.far_m = distance + 40 * std::max(radius, 1.0f);
-  } else {
-    camera = engine::frameBounds(shot_bounds, aspect, Eigen::Vector3f(1.0f, -1.3f, 0.75f));
-  }
+  const engine::Camera camera = shotCamera(shot, shot_bounds, aspect);
 
   if (!request.output_dir.empty()) {
     std::error_code ec;

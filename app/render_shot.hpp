@@ -52,6 +52,16 @@ struct RenderReport {
 // Called after each frame is done (drawn, or found complete): (frames done, total).
 using FrameProgress = std::function<void(int done, int total)>;
 
+// Every instance's world bounds over all frames of `animation` (still instances once, moving
+// ones at every frame, skinning applied): what the default camera frames and the key light's
+// frustum is fitted to, for any frame range alike.
+Eigen::AlignedBox3f shotBounds(const ShotScene& scene, const engine::Animation& animation);
+
+// The shot's camera for an image of `aspect` (width / height): the script's (near/far fitted to
+// `bounds`), else the default framing of `bounds` (engine::frameBounds from the front right,
+// above). `intent render` draws through it and `intent export` writes it.
+engine::Camera shotCamera(const Shot& shot, const Eigen::AlignedBox3f& bounds, float aspect);
+
 // The renderer settings of a quality at a size.
 engine::RenderSettings renderSettings(RenderQuality quality, int width, int height);
 
