@@ -37,6 +37,7 @@
 #include "app/synthetic_animation.hpp"
 #include "app/task_script.hpp"
 #include "engine/assets/primitives.hpp"
+#include "engine/export/gltf_writer.hpp"
 #include "engine/media/frame_writer.hpp"
 #include "engine/render/renderer.hpp"
 
@@ -57,6 +58,12 @@ double cpuSeconds() {
   getrusage(RUSAGE_SELF, &usage);
   return static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
          1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
+
+// The 1-minute load average: the machine is shared, so every line says how busy it was.
+double loadAverage() {
+  double load[1] = {0};
+  return getloadavg(load, 1) == 1 ? load[0] : -1;
 }
 
 double seconds(Clock::time_point a) {
@@ -157,9 +164,11 @@ void benchPlannedShot(int width, int height) {
     else
       request.output_dir = out / "frames";
     const auto render_start = Clock::now();
+    const double render_cpu_start = cpuSeconds();
     const RenderReport report =
         renderShot(motion.loaded.shot, motion.scene, motion.animation, request);
     const double render_s = seconds(render_start);
+    const double render_cpu = cpuSeconds() - render_cpu_start;
     const double total = seconds(start);
     const double cpu = cpuSeconds() - cpu_start;
     std::uintmax_t bytes = 0;
@@ -169,16 +178,20 @@ void benchPlannedShot(int width, int height) {
         "{\"bench\":\"render\",\"case\":\"shot\",\"task\":\"place_glasses\","
         "\"animation\":\"planned\",\"quality\":\"%s\",\"output\":\"%s\",\"width\":%d,"
         "\"height\":%d,\"shot_s\":%.2f,\"frames\":%d,\"seconds\":%.2f,\"prepare_s\":%.2f,"
-        "\"render_fps\":%.2f,\"fps\":%.2f,\"cpu_ms_per_frame\":%.1f,\"bytes\":%ju}\n",
+        "\"render_fps\":%.2f,\"fps\":%.2f,\"cpu_ms_per_frame\":%.1f,"
+        "\"render_cpu_ms_per_frame\":%.1f,\"bytes\":%ju,\"load\":%.2f}\n",
         c.name, c.video ? "mp4" : "png", width, height, motion.motion.duration_s, report.rendered,
         total, prepare_s, report.rendered / render_s, report.rendered / total,
-        1e3 * cpu / report.rendered, bytes);
+        1e3 * cpu / report.rendered, 1e3 * render_cpu / report.rendered, bytes, loadAverage());
     std::fflush(stdout);
   }
   fs::remove_all(out);
 }
 
-// The shot cases: the glasses task, S seconds at 24 frames/s, end to end.
+// The shot cases: the glasses task, S seconds at 24 frames/s, end to end; then Blender
+// (Workbench, shadows on) renders the same shot exported by Intent's glTF writer - skinned
+// human, props, objects, camera, animation - at the same size, and a last line puts the frame
+// rates side by side.
 void benchShot(double seconds_of_shot, int width, int height, bool blender, int blender_frames) {
   namespace fs = std::filesystem;
   using namespace intent::app;
@@ -189,6 +202,8 @@ void benchShot(double seconds_of_shot, int width, int height, bool blender, int 
     RenderQuality quality;
     bool video;
   };
+  double ours_fps[3] = {0, 0, 0};
+  int index = 0;
   for (const Case& c : {Case{"preview", RenderQuality::kPreview, false},
                         Case{"final", RenderQuality::kFinal, false},
                         Case{"preview", RenderQuality::kPreview, true}}) {
@@ -196,7 +211,7 @@ void benchShot(double seconds_of_shot, int width, int height, bool blender, int 
     fs::create_directories(out);
     const auto start = Clock::now();
     const double cpu_start = cpuSeconds();
-    // "Plan" + time + bind: the synthetic motion stands in until the planner lands.
+    // "Plan" + time + bind: the synthetic motion stands in (glasses_on_head does not plan yet).
     Shot shot = compileTaskScript(task);
     shot.fps = 24;
     const ShotScene scene = loadShotScene(shot);
@@ -211,50 +226,47 @@ void benchShot(double seconds_of_shot, int width, int height, bool blender, int 
       request.video = out / "shot.mp4";
     else
       request.output_dir = out / "frames";
+    const double render_cpu_start = cpuSeconds();
     const RenderReport report = renderShot(shot, scene, animation, request);
+    const double render_cpu = cpuSeconds() - render_cpu_start;
     const double total = seconds(start);
     const double cpu = cpuSeconds() - cpu_start;
     std::uintmax_t bytes = 0;
     for (const auto& e : fs::recursive_directory_iterator(out))
       if (e.is_regular_file()) bytes += e.file_size();
+    ours_fps[index++] = report.rendered / total;
     std::printf(
         "{\"bench\":\"render\",\"case\":\"shot\",\"task\":\"glasses_on_head\","
         "\"animation\":\"synthetic\",\"quality\":\"%s\",\"output\":\"%s\",\"width\":%d,"
         "\"height\":%d,\"shot_s\":%.1f,\"frames\":%d,\"seconds\":%.2f,\"prepare_s\":%.2f,"
-        "\"fps\":%.2f,\"cpu_ms_per_frame\":%.1f,\"bytes\":%ju}\n",
+        "\"fps\":%.2f,\"cpu_ms_per_frame\":%.1f,\"render_cpu_ms_per_frame\":%.1f,"
+        "\"cpu_bound_fps_2_cores\":%.1f,\"bytes\":%ju,\"load\":%.2f}\n",
         c.name, c.video ? "mp4" : "png", width, height, seconds_of_shot, report.rendered, total,
-        prepare_s, report.rendered / total, 1e3 * cpu / report.rendered, bytes);
+        prepare_s, report.rendered / total, 1e3 * cpu / report.rendered,
+        1e3 * render_cpu / report.rendered, 2.0 * report.rendered / cpu, bytes, loadAverage());
     std::fflush(stdout);
   }
   fs::remove_all(out);
   if (!blender) return;
-  // The peer: Blender renders the same models, placed and framed the same way.
+  // The peer: Blender renders the shot Intent exports (what an animator opens in Blender).
   Shot shot = compileTaskScript(task);
+  shot.fps = 24;
   const ShotScene scene = loadShotScene(shot);
+  const intent::engine::Animation animation =
+      syntheticAnimation(shot, scene, seconds_of_shot, shot.fps);
   fs::create_directories(out);
-  std::string command =
+  const fs::path glb = out / "shot.glb";
+  intent::engine::GltfExportSettings settings;
+  settings.aspect = static_cast<float>(width) / static_cast<float>(height);
+  settings.camera = shotCamera(shot, shotBounds(scene, animation), settings.aspect);
+  settings.scene_name = shot.name;
+  intent::engine::writeGltf(glb, scene.models, scene.instances, animation, settings);
+  const std::string command =
       "xvfb-run -a -s '-screen 0 1280x1024x24' blender -b --factory-startup "
       "--python-exit-code 1 --python '" +
       (fs::path(INTENT_SOURCE_DIR) / "tests" / "bench" / "blender_workbench.py").string() +
       "' -- '" + out.string() + "' " + std::to_string(blender_frames) + " " +
-      std::to_string(width) + " " + std::to_string(height);
-  char number[64];
-  for (double v : {shot.camera->position.x(), shot.camera->position.y(), shot.camera->position.z(),
-                   shot.camera->look_at.x(), shot.camera->look_at.y(), shot.camera->look_at.z(),
-                   shot.camera->vertical_fov_rad * 180 / M_PI}) {
-    std::snprintf(number, sizeof number, " %.6f", v);
-    command += number;
-  }
-  for (const auto& instance : scene.instances) {
-    const auto& model = scene.models[static_cast<size_t>(instance.model)];
-    if (model.source.extension() != ".glb") continue;
-    command += " '" + model.source.string() + "'";
-    for (int r = 0; r < 4; ++r)
-      for (int col = 0; col < 4; ++col) {
-        std::snprintf(number, sizeof number, " %.6f", instance.world_from_model.matrix()(r, col));
-        command += number;
-      }
-  }
+      std::to_string(width) + " " + std::to_string(height) + " 24 '" + glb.string() + "'";
   const std::string output = capture(command + " 2>/dev/null");
   const size_t at = output.rfind("{\"blender_frames\"");
   if (at == std::string::npos) {
@@ -264,10 +276,21 @@ void benchShot(double seconds_of_shot, int width, int height, bool blender, int 
   } else {
     std::string line = output.substr(at, output.find('\n', at) - at);
     std::printf(
-        "{\"bench\":\"render\",\"case\":\"shot_blender\",\"scene\":\"the shot's "
-        "glb models placed as the shot places them (no animation: engine/export is not "
-        "there yet)\",\"width\":%d,\"height\":%d,%s\n",
-        width, height, line.substr(1).c_str());
+        "{\"bench\":\"render\",\"case\":\"shot_blender\",\"task\":\"glasses_on_head\","
+        "\"scene\":\"the shot exported by intent's glTF writer (skinned, animated, camera)\","
+        "\"width\":%d,\"height\":%d,\"load\":%.2f,%s\n",
+        width, height, loadAverage(), line.substr(1).c_str());
+    const size_t fps_at = line.find("\"blender_fps\": ");
+    const double blender_fps =
+        fps_at == std::string::npos ? 0 : std::atof(line.c_str() + fps_at + 15);
+    if (blender_fps > 0)
+      std::printf(
+          "{\"bench\":\"render\",\"case\":\"shot_vs_blender\",\"task\":\"glasses_on_head\","
+          "\"width\":%d,\"height\":%d,\"intent_preview_fps\":%.2f,\"intent_final_fps\":%.2f,"
+          "\"intent_video_fps\":%.2f,\"blender_workbench_fps\":%.3f,\"preview_ratio\":%.1f,"
+          "\"final_ratio\":%.1f,\"load\":%.2f}\n",
+          width, height, ours_fps[0], ours_fps[1], ours_fps[2], blender_fps,
+          ours_fps[0] / blender_fps, ours_fps[1] / blender_fps, loadAverage());
   }
   fs::remove_all(out);
 }
