@@ -922,8 +922,12 @@ GeneratedGraspSet generateGraspSet(const TriangleMesh& mesh, const std::string& 
     return object.signedDistance(p) > clearance;
   };
   // Budgets per effector and family keep the run near 2 s (docs/grasp-sets.md).
-  constexpr std::size_t kPinchBudget = 110, kWrapBudget = 40, kGripperBudget = 110,
-                        kPalmBudget = 24, kComboBudget = 60;
+  auto budget = [&](double n) {
+    return static_cast<std::size_t>(std::max(1.0, std::round(n * options.budget_scale)));
+  };
+  const std::size_t kPinchBudget = budget(110), kWrapBudget = budget(40),
+                    kGripperBudget = budget(110), kPalmBudget = budget(24),
+                    kComboBudget = budget(60);
   std::vector<std::vector<Candidate>> per_family;
   for (const auto* h : out.heavy ? std::vector<const GeneratorEffector*>{} : hands) {
     const HandFrame& f = frames->at(h);
