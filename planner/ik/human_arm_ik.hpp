@@ -30,9 +30,11 @@ struct HumanArmIkOptions {
   int max_refinement_iterations = 60;       // final-adjustment iterations (§4.3)
   // Early stop of a final adjustment that is stuck (0 = never): from this iteration on, a step
   // that does not halve the pose error ends it unsolved. Near an answer the adjustment is
-  // Newton's method and halves the error every step (every success on the shipped scenes took
-  // at most 7 iterations); one that no longer does is held by the joint limits and would run to
-  // max_refinement_iterations unsolved (bench_grasps: 97% of the grasp-assignment time).
+  // Newton's method and halves the error every step; one that no longer does is held by the
+  // joint limits and would run to max_refinement_iterations unsolved. (On the shipped scenes'
+  // grasps and 2000 random reachable targets no adjustment that ran succeeded - every answer
+  // was the analytic one - yet the failing ones were 97% of bench_grasps' time;
+  // tests/app/grasp_ik_early_stop_test.cpp: the answers are bit-identical with and without.)
   int stall_after_iterations = 20;
   double position_tolerance_m = 1e-9;       // exactness of the final hand position
   double orientation_tolerance_rad = 1e-9;  // exactness of the final hand orientation

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
 #include <string>
 
 #include "app/loaded_shot.hpp"
@@ -85,6 +86,47 @@ TEST(GraspIkEarlyStop, ChangesNoAnswerOnTheShippedScenes) {
     EXPECT_GT(c.shortened, 0) << task;              // and the early stop did something
     EXPECT_LT(c.iterations_after, c.iterations_before) << task;
   }
+}
+
+// The same comparison on 2000 reachable hand poses of the shipped human's arms (random joint
+// values within the limits, a wrist joint at its limit). (On these and on the scenes' grasps
+// every final adjustment that runs ends unsolved: the answers found are the analytic ones.)
+TEST(GraspIkEarlyStop, ChangesNoAnswerAtRandomReachableTargets) {
+  const LoadedShot loaded = loadShot(compileTaskScript(
+      std::string(INTENT_SOURCE_DIR) + "/assets/tasks/place_glasses.yaml"));
+  const planner::ManipulationProblem problem = buildManipulationProblem(loaded);
+  planner::HumanArmIkOptions before;
+  before.stall_after_iterations = 0;
+  const planner::HumanArmIkOptions after;
+  std::mt19937 random(11);
+  int refined = 0, solved = 0, shortened = 0;
+  for (const planner::ArmSide side : {planner::ArmSide::kRight, planner::ArmSide::kLeft}) {
+    const planner::HumanArm& arm = problem.actors[0].human->arm(side);
+    const planner::HumanArmIk ik_before(arm, before), ik_after(arm, after);
+    for (int k = 0; k < 1000; ++k) {
+      Eigen::VectorXd q(planner::HumanArm::kDof);
+      for (int j = 0; j < planner::HumanArm::kDof; ++j)
+        q[j] = std::uniform_real_distribution<double>(arm.tree().lowerLimits()[j],
+                                                      arm.tree().upperLimits()[j])(random);
+      // A wrist joint at its limit: the boundary of the legal postures.
+      const int wrist = planner::HumanArm::kPronation + k % 3;
+      q[wrist] = k % 2 ? arm.tree().upperLimits()[wrist] : arm.tree().lowerLimits()[wrist];
+      planner::HumanArmIkSolution s0, s1;
+      const planner::Status r0 = ik_before.solve(arm.handPose(q), s0);
+      const planner::Status r1 = ik_after.solve(arm.handPose(q), s1);
+      EXPECT_EQ(r0.code, r1.code) << k;
+      if (r0.ok() && r1.ok()) {
+        EXPECT_EQ(s0.q, s1.q) << k;
+        ++solved;
+        refined += s0.refinement_iterations > 0;
+      }
+      shortened += s1.refinement_iterations < s0.refinement_iterations;
+    }
+  }
+  std::printf("random targets: %d of 2000 solved, %d of them by the final adjustment; %d "
+              "adjustments stopped early\n",
+              solved, refined, shortened);
+  EXPECT_GT(shortened, 20);
 }
 
 }  // namespace
