@@ -35,6 +35,7 @@ add_executable(task_script_fuzz
   ${INTENT_ROOT}/app/task_script_scale.cpp
   ${INTENT_ROOT}/app/task_script_scene.cpp
   ${INTENT_ROOT}/app/task_script_tasks.cpp
+  ${INTENT_ROOT}/app/task_script_timing.cpp
   ${INTENT_ROOT}/app/task_script_units.cpp
   ${INTENT_ROOT}/app/grasp_set_reader.cpp
   ${INTENT_ROOT}/app/rig_file.cpp
