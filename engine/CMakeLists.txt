@@ -3,6 +3,8 @@
 file(GLOB_RECURSE INTENT_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
 pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
+# libdeflate (Debian libdeflate-dev) compresses the fast PNGs of rendered frames.
+pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 pkg_check_modules(OPENGL REQUIRED IMPORTED_TARGET opengl)
 find_package(Threads REQUIRED)
@@ -11,7 +13,7 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(TINYGLTF REQUIRED IMPORTED_TARGET tinygltf)
 
 add_library(intent_engine STATIC ${INTENT_ENGINE_SOURCES})
-target_link_libraries(intent_engine PUBLIC Eigen3::Eigen PkgConfig::ASSIMP PkgConfig::SPNG
+target_link_libraries(intent_engine PUBLIC Eigen3::Eigen PkgConfig::ASSIMP PkgConfig::SPNG PkgConfig::DEFLATE
                       PkgConfig::EGL PkgConfig::OPENGL PkgConfig::STB PkgConfig::TINYGLTF
                       Threads::Threads)
 target_compile_definitions(intent_engine PUBLIC GL_GLEXT_PROTOTYPES)

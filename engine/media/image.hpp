@@ -21,11 +21,11 @@ struct Image {
   }
 };
 
-// PNG compression effort. kFast (zlib level 1, SUB filter) is ~20 ms at 720p here, kSmall
-// (level 6, adaptive filters) is ~6x slower for ~20% smaller files (REFERENCE.md §7).
+// PNG compression effort. kFast (SUB filter, libdeflate level 2) is ~9 ms of CPU at 720p here;
+// kSmall (libspng, zlib level 6, adaptive filters) is ~10x slower for ~10% smaller files.
 enum class PngEffort { kFast, kSmall };
 
-// Encodes `image` as PNG bytes with libspng. Throws std::runtime_error on encoder failure.
+// Encodes `image` as PNG bytes (kFast: libdeflate; kSmall: libspng). Throws std::runtime_error on encoder failure.
 std::vector<std::uint8_t> encodePng(const Image& image, PngEffort effort = PngEffort::kFast);
 
 // encodePng + writeFileAtomically (engine/media/atomic_file.hpp).
