@@ -144,6 +144,8 @@ engine::RenderSettings renderSettings(RenderQuality quality, int width, int heig
   if (quality == RenderQuality::kPreview) {
     settings.msaa_samples = 1;
     settings.shadow_map_size = 1024;
+    settings.cull_open_meshes = true;
+    settings.shadow_taps = 1;
   }
   return settings;
 }

@@ -19,7 +19,7 @@ namespace intent::app {
 
 // How much the renderer does per frame.
 enum class RenderQuality {
-  kPreview,  // the playblast: no MSAA, a 1024 shadow map
+  kPreview,  // the playblast: no MSAA, a 1024 shadow map sampled once, open meshes one-sided
   kFinal,    // 4x MSAA, 2048 shadow map with PCF
 };
 

@@ -15,16 +15,25 @@ uniform bool u_shadowed;  // false: no shadow map this frame
 
 out vec4 out_color;
 
+#ifndef SHADOW_TAPS
+#define SHADOW_TAPS 4  // the renderer defines 1 for previews
+#endif
+
 float keyLightVisibility() {
   vec3 coord = (v_light_clip.xyz / v_light_clip.w) * 0.5 + 0.5;
   if (!u_shadowed || any(lessThan(coord.xy, vec2(0.0))) || any(greaterThan(coord.xy, vec2(1.0))) ||
       coord.z > 1.0)
     return 1.0;
   float lit = 0.0;
+#if SHADOW_TAPS == 1
+  // Preview: one hardware 2x2 comparison (a 1-texel penumbra).
+  return texture(u_shadow_map, vec3(coord.xy, coord.z - 0.0006));
+#else
   const vec2 taps[4] = vec2[](vec2(-0.7, -0.3), vec2(0.3, -0.7), vec2(0.7, 0.3), vec2(-0.3, 0.7));
   for (int i = 0; i < 4; ++i)
     lit += texture(u_shadow_map, vec3(coord.xy + taps[i] * u_shadow_texel * 1.6, coord.z - 0.0006));
   return lit * 0.25;
+#endif
 }
 
 // Anti-aliased grid line intensity for a grid of `spacing` metres.

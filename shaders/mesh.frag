@@ -23,6 +23,10 @@ uniform bool u_shadowed;            // false: no shadow map this frame (preview 
 
 out vec4 out_color;
 
+#ifndef SHADOW_TAPS
+#define SHADOW_TAPS 4  // the renderer defines 1 for previews
+#endif
+
 // Fraction of the key light reaching this point: four rotated-grid taps of hardware-filtered
 // depth comparisons (each a 2x2 bilinear PCF): a soft ~3-texel penumbra at 16 compares.
 float keyLightVisibility(vec3 normal) {
@@ -35,10 +39,15 @@ float keyLightVisibility(vec3 normal) {
   float cos_light = clamp(dot(normal, u_light_to), 0.0, 1.0);
   float bias = 0.0004 + 0.0012 * sqrt(1.0 - cos_light * cos_light) / max(cos_light, 0.2);
   float lit = 0.0;
+#if SHADOW_TAPS == 1
+  // Preview: one hardware 2x2 comparison (a 1-texel penumbra).
+  return texture(u_shadow_map, vec3(coord.xy, coord.z - bias));
+#else
   const vec2 taps[4] = vec2[](vec2(-0.7, -0.3), vec2(0.3, -0.7), vec2(0.7, 0.3), vec2(-0.3, 0.7));
   for (int i = 0; i < 4; ++i)
     lit += texture(u_shadow_map, vec3(coord.xy + taps[i] * u_shadow_texel * 1.6, coord.z - bias));
   return lit * 0.25;
+#endif
 }
 
 void main() {

@@ -196,19 +196,20 @@ Renderer::Impl::Impl(const RenderSettings& s) : settings(s) {
     throw GpuError("image size " + std::to_string(settings.width) + "x" +
                    std::to_string(settings.height) + " is outside 1..16384");
   const char* const surface_defines[3] = {"", "#define ALPHA_TEST 1\n", "#define BLEND 1\n"};
+  const std::string taps_define = settings.shadow_taps == 1 ? "#define SHADOW_TAPS 1\n" : "";
   for (int skinned = 0; skinned < 2; ++skinned) {
     const std::string skin_define = skinned ? "#define SKINNED 1\n" : "";
     for (int surface = 0; surface < 3; ++surface) {
       ShaderProgram& p = programs[skinned][surface];
       p = ShaderProgram(
-          loadProgram("mesh.vert", "mesh.frag", skin_define + surface_defines[surface]));
+          loadProgram("mesh.vert", "mesh.frag", skin_define + surface_defines[surface] + taps_define));
       p.set("u_base_texture", static_cast<int>(kBaseTextureUnit));
       p.set("u_shadow_map", static_cast<int>(kShadowUnit));
     }
     depth_programs[skinned] = ShaderProgram(
         loadProgram("mesh.vert", "depth.frag", "#define DEPTH_ONLY 1\n" + skin_define));
   }
-  ground_program = ShaderProgram(loadProgram("ground.vert", "ground.frag"));
+  ground_program = ShaderProgram(loadProgram("ground.vert", "ground.frag", taps_define));
   ground_program.set("u_shadow_map", static_cast<int>(kShadowUnit));
   glGetIntegerv(GL_SHADER_STORAGE_BUFFER_OFFSET_ALIGNMENT, &ssbo_alignment);
   ssbo_alignment = std::max(ssbo_alignment, 16);
@@ -423,7 +424,7 @@ void Renderer::Impl::drawMesh(const SceneInstance& instance, size_t instance_ind
   const bool mirrored = world_from_mesh.topLeftCorner<3, 3>().determinant() < 0;
   glFrontFace(mirrored == (front_face == GL_CCW) ? GL_CW : GL_CCW);
   glBindVertexArray(mesh.vao.get());
-  if (mesh.closed) {
+  if (mesh.closed || settings.cull_open_meshes) {
     glEnable(GL_CULL_FACE);
     glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
   } else if (depth_only) {

@@ -42,6 +42,11 @@ struct RenderSettings {
   // frame draw only the moving instances over it (and re-shade the still surfaces where the
   // moving casters' shadows can fall). Same pixels as drawing everything; false draws all.
   bool static_layer = true;
+  // Preview cuts: cull the back faces of open meshes too (two-sided otherwise: front faces, then
+  // back faces), and sample the shadow map once (one hardware 2x2 comparison) instead of four
+  // rotated-grid taps.
+  bool cull_open_meshes = false;
+  int shadow_taps = 4;  // 4 or 1
 };
 
 // A handle to an uploaded model.
