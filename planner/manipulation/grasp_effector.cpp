@@ -35,11 +35,18 @@ double linkClearance(const ContactObject& object, const EffectorLink& link,
                      const Isometry3d& object_from_link) {
   constexpr double kCutoff_m = 0.05;
   double d = kFar;
-  for (const Capsule& c : link.capsules)
-    d = std::min(d, object.capsuleSignedDistance(
-                        {object_from_link * c.a, object_from_link * c.b, c.radius_m}, kCutoff_m));
+  for (const Capsule& c : link.capsules) {
+    const Vector3d a = object_from_link * c.a, b = object_from_link * c.b;
+    // An end or the middle inside the object: penetrating, without sampling the axis for its
+    // depth.
+    if (object.winding(b) > 0 || object.winding(a) > 0 || object.winding(0.5 * (a + b)) > 0)
+      return -kContactResolution_m;
+    d = std::min(d, object.capsuleSignedDistance({a, b, c.radius_m}, kCutoff_m));
+  }
   if (link.mesh && d > 0) {
-    const double gap = object.meshDistance(*link.mesh, object_from_link, kCutoff_m);
+    // Mesh-mesh distances are exact below 1 cm only (1 cm is returned for anything farther: a
+    // lower bound, so the advancing steps stay safe, and the BVH pairs to visit stay few).
+    const double gap = object.meshDistance(*link.mesh, object_from_link, 0.01);
     const auto& lv = link.mesh->mesh().vertices;
     const auto& ov = object.mesh().vertices;
     const bool inside = gap > 0 && ((!lv.empty() && object.winding(object_from_link * lv[0]) > 0) ||

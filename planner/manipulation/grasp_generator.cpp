@@ -76,6 +76,7 @@ struct Site {
   Vector3d axis = Vector3d::Zero();
   double length = 0;
   bool flat = false;  // the faces at p and q are flat over a palm
+  Vector3d tangent = Vector3d::Zero();  // a thin part's direction (0 = not elongated)
 };
 
 // The distance from `from` (inside) along `dir` to the first surface: sphere tracing on the
@@ -694,7 +695,7 @@ GraspQuality graspQuality(const ContactObject& object,
         if ((p - s).squaredNorm() < 4e-6) return;  // within 2 mm of a point already looked at
       tried.push_back(s);
       const double d = object.signedDistance(s) - radius;
-      if (std::abs(d) > 0.5 * tolerance_m) return;
+      if (std::abs(d) > tolerance_m) return;
       Vector3d n = distanceGradient(object, s);
       if (n.norm() < 0.5) return;
       n.normalize();
@@ -871,7 +872,7 @@ GeneratedGraspSet generateGraspSet(const TriangleMesh& mesh, const std::string& 
     min_chord = std::min(min_chord, site.width);
     // Round cross-section: chords through the middle perpendicular to n; the longest gives
     // the axis, the one across it must be close to the width.
-    if (site.width >= kWrapMinDiameter_m && site.width <= kWrapMaxDiameter_m) {
+    if (site.width <= kWrapMaxDiameter_m) {
       double longest = 0, across = 0;
       Vector3d axis = Vector3d::Zero();
       std::vector<std::pair<double, Vector3d>> chords;
@@ -887,7 +888,9 @@ GeneratedGraspSet generateGraspSet(const TriangleMesh& mesh, const std::string& 
       }
       for (const auto& [len, v] : chords)
         if (std::abs(v.dot(axis)) < 0.1) across = len;
-      if (across > 0.65 * site.width && across < 1.35 * site.width && longest > 1.5 * site.width) {
+      // A wire, rim or edge: the part runs along `axis` (for pinches round it).
+      if (longest > 2.0 * site.width) site.tangent = axis;
+      if (site.width >= kWrapMinDiameter_m && across > 0.65 * site.width && across < 1.35 * site.width && longest > 1.5 * site.width) {
         site.axis = axis;
         site.length = longest;
       }
@@ -954,7 +957,18 @@ GeneratedGraspSet generateGraspSet(const TriangleMesh& mesh, const std::string& 
           if (!clearAt(s.mid + radial * (R + 0.03), 0.02)) continue;
           for (double th : {1.0, -1.0})
             wraps.push_back({"wrap", {[=, t = tools(h)] {
-                               return makeWrap(t, s.mid, R, radial, th * axis, t.frame.along);
+                               // The part under the proximal phalanges, else 1 cm nearer the
+                               // tips, 1 cm nearer the palm, 2 cm nearer the tips: the first
+                               // placement whose every pad touches.
+                               std::optional<GraspEffector> made;
+                               for (double shift : {0.0, 0.01, -0.01, 0.02}) {
+                                 made = makeWrap(t, s.mid, R, radial, th * axis, t.frame.along + shift);
+                                 if (!made) continue;
+                                 Grasp one;
+                                 one.effectors = {*made};
+                                 if (checkGeneratedGrasp(t.object, {t.effector}, one, tol).ok) break;
+                               }
+                               return made;
                              }}});
         }
       }
@@ -1006,6 +1020,7 @@ GeneratedGraspSet generateGraspSet(const TriangleMesh& mesh, const std::string& 
     std::optional<Grasp> grasp;
     GraspQuality quality;
     const char* dropped = nullptr;  // the stage that dropped it
+    std::string problem;            // the physical check's first problem
   };
   std::vector<Result> results(candidates.size());
   const Vector3d centroid = meshCentroid(mesh);
@@ -1031,8 +1046,9 @@ GeneratedGraspSet generateGraspSet(const TriangleMesh& mesh, const std::string& 
       results[i].dropped = "effectors touch";
       return;
     }
-    if (!checkGeneratedGrasp(object, effectors, g, tol).ok) {
+    if (const auto verdict = checkGeneratedGrasp(object, effectors, g, tol); !verdict.ok) {
       results[i].dropped = "physical check";
+      results[i].problem = verdict.problems.empty() ? "" : verdict.problems.front();
       return;
     }
     const GraspQuality q = graspQuality(object, effectors, g, centroid, tol, options.friction);
@@ -1096,6 +1112,8 @@ GeneratedGraspSet generateGraspSet(const TriangleMesh& mesh, const std::string& 
     ++out.candidates[candidates[i].family];
     if (results[i].grasp) ++out.kept[candidates[i].family];
     if (results[i].dropped) ++out.dropped[candidates[i].family + ": " + results[i].dropped];
+    if (!results[i].problem.empty() && !out.first_problem.count(candidates[i].family))
+      out.first_problem[candidates[i].family] = results[i].problem;
     if (out.heavy && results[i].grasp && results[i].grasp->effectors.size() == 1) continue;
     add(results[i]);
   }

@@ -93,7 +93,7 @@ struct GraspGeneratorOptions {
 };
 
 // The contact quality of one grasp (docs/grasp-sets.md "Quality"): the contacts are the
-// object-surface points under every pad (within half the tolerance, 0.5 mm: a soft pad pressed that far;
+// object-surface points under every pad (within the tolerance, 1 mm: a soft pad pressed that far;
 // at most the 8 most spread per pad), each with a friction cone of
 // coefficient mu (8-sided pyramid) and, for soft (capsule) pads, torsional friction
 // mu * 5 mm about its normal. Gravity directions: 26 (faces, edges and corners of a cube).
@@ -112,6 +112,7 @@ struct GeneratedGraspSet {
   std::map<std::string, int> candidates, kept;   // per family: made and tried / kept
   std::map<std::string, int> dropped;  // "family: stage" -> count (no room, effectors touch,
                                        // physical check, quality)
+  std::map<std::string, std::string> first_problem;  // family -> first physical-check problem
   std::string reason;  // why the set is empty (or why a family is missing), for the user
   std::string rule;    // one line describing what was generated (the files' `rule`)
   bool heavy = false;  // too large or heavy-looking for one hand (one-arm grasps left out)

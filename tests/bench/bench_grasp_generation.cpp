@@ -103,6 +103,8 @@ int main(int argc, char** argv) {
       std::string dropped;
       for (const auto& [why, n] : generated.dropped)
         dropped += std::string(dropped.empty() ? "" : ", ") + "\"" + why + "\": " + std::to_string(n);
+      for (const auto& [f, why] : generated.first_problem)
+        dropped += std::string(dropped.empty() ? "" : ", ") + "\"first problem " + f + "\": \"" + why + "\"";
       std::set<std::string> names;
       for (const auto& e : s.effectors) names.insert(e.model.name);
       const auto [considered, covered] = coverage(hand_made, generated.set, names);
