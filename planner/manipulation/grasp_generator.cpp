@@ -433,43 +433,45 @@ PosedGrasp poseGrasp(const std::vector<GeneratorEffector>& effectors, const Gras
   return out;
 }
 
-// Effectors of a multi-arm grasp must not touch each other.
+// Effectors of a multi-arm grasp must not touch each other (capsules against capsules, against
+// the other's link meshes - their prebuilt ContactObjects - and meshes against meshes).
 bool effectorsApart(const std::vector<GeneratorEffector>& effectors, const Grasp& grasp) {
   if (grasp.effectors.size() < 2) return true;
-  std::vector<std::vector<GraspBody>> per;
-  for (const GraspEffector& ge : grasp.effectors) {
-    const GeneratorEffector* e = effectorNamed(effectors, ge.effector);
-    per.push_back(e ? effectorBodies(e->model, ge.fingers, ge.object_from_effector, {})
-                    : std::vector<GraspBody>{});
-  }
-  for (std::size_t i = 0; i < per.size(); ++i)
-    for (std::size_t j = i + 1; j < per.size(); ++j)
-      for (const auto& a : per[i])
-        for (const auto& b : per[j]) {
-          // capsules against capsules, or against the other's link mesh
-          for (const auto& ca : a.capsules) {
-            for (const auto& cb : b.capsules)
-              if (capsuleDistance(ca, cb) <= 0) return false;
-            if (!b.mesh.triangles.empty()) {
-              const ContactObject m(b.mesh);
-              const Isometry3d inv = b.object_from_mesh.inverse();
-              if (m.capsuleSignedDistance({inv * ca.a, inv * ca.b, ca.radius_m}) <= 0)
-                return false;
-            }
-          }
-          if (!a.mesh.triangles.empty())
-            for (const auto& cb : b.capsules) {
-              const ContactObject m(a.mesh);
-              const Isometry3d inv = a.object_from_mesh.inverse();
-              if (m.capsuleSignedDistance({inv * cb.a, inv * cb.b, cb.radius_m}) <= 0)
-                return false;
-            }
-          if (!a.mesh.triangles.empty() && !b.mesh.triangles.empty()) {
-            const ContactObject ma(a.mesh), mb(b.mesh);
-            if (ma.meshDistance(mb, a.object_from_mesh.inverse() * b.object_from_mesh) <= 0)
-              return false;
-          }
+  struct Posed {
+    const EffectorModel* model;
+    std::vector<Isometry3d> world;
+  };
+  std::vector<Posed> posed;
+  for (const GraspEffector& ge : grasp.effectors)
+    if (const GeneratorEffector* e = effectorNamed(effectors, ge.effector))
+      posed.push_back({&e->model, poseEffector(e->model, ge.fingers, ge.object_from_effector)});
+  auto apart = [](const EffectorLink& la, const Isometry3d& xa, const EffectorLink& lb,
+                  const Isometry3d& xb) {
+    for (const Capsule& ca : la.capsules) {
+      const Capsule wa{xa * ca.a, xa * ca.b, ca.radius_m};
+      for (const Capsule& cb : lb.capsules)
+        if (capsuleDistance(wa, {xb * cb.a, xb * cb.b, cb.radius_m}) <= 0) return false;
+      if (lb.mesh) {
+        const Isometry3d inv = xb.inverse();
+        if (lb.mesh->capsuleSignedDistance({inv * wa.a, inv * wa.b, wa.radius_m}, 0.01) <= 0)
+          return false;
+      }
+    }
+    if (la.mesh && lb.mesh && la.mesh->meshDistance(*lb.mesh, xa.inverse() * xb, 0.01) <= 0)
+      return false;
+    return true;
+  };
+  for (std::size_t i = 0; i < posed.size(); ++i)
+    for (std::size_t j = 0; j < posed.size(); ++j) {
+      if (i == j) continue;
+      for (std::size_t a = 0; a < posed[i].model->links.size(); ++a)
+        for (std::size_t b = 0; b < posed[j].model->links.size(); ++b) {
+          const EffectorLink& la = posed[i].model->links[a];
+          const EffectorLink& lb = posed[j].model->links[b];
+          if (la.capsules.empty() && !(la.mesh && i < j)) continue;  // mesh-mesh once
+          if (!apart(la, posed[i].world[a], lb, posed[j].world[b])) return false;
         }
+    }
   return true;
 }
 
