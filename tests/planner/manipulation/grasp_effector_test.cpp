@@ -105,5 +105,44 @@ TEST(GraspEffector, PosesChainsAndTheEffectorFrame) {
   EXPECT_THROW(m.limits("nope"), std::out_of_range);
 }
 
+// closeByAdvancement meets the same closed form as closeUntilContact, a 0.2 mm needle sweeping
+// across a 0.5 mm slab stops on it (clear of it), and a prismatic DOF slides exactly its gap.
+TEST(GraspEffector, ClosesByAdvancementToTheClosedFormAndDoesNotTunnel) {
+  const ContactObject object = table();
+  const EffectorModel model = finger();
+  EffectorPosture posture{{"hinge", 0.0}};
+  ASSERT_TRUE(closeByAdvancement(object, model, posture, Isometry3d::Identity(), "hinge", 1.5));
+  const double expected = std::asin((kDepth - kRadius) / kLength);
+  const double angle_tolerance = kContactResolution_m / (kLength * std::cos(expected)) + 1e-9;
+  EXPECT_NEAR(posture.at("hinge"), expected, angle_tolerance);
+  const double d = linksSignedDistance(object, model, posture, Isometry3d::Identity(), {1});
+  EXPECT_GE(d, 0.0);
+  EXPECT_LE(d, kContactResolution_m);
+
+  // A slab 0.5 mm thick across the tip's arc at 45 degrees.
+  TriangleMesh slab = makeBoxMesh("slab", Vector3d(0.0005, 0.05, 0.01));
+  const double q45 = M_PI / 4;
+  Isometry3d at = Isometry3d::Identity();
+  at.translation() = Vector3d(kLength * std::cos(q45), 0, -kLength * std::sin(q45));
+  at.linear() = Eigen::AngleAxisd(-q45, Vector3d::UnitY()).toRotationMatrix() *
+                Eigen::AngleAxisd(M_PI / 2, Vector3d::UnitY()).toRotationMatrix();
+  for (Vector3d& v : slab.vertices) v = at * v;
+  const ContactObject thin(slab);
+  EffectorModel needle = finger();
+  needle.links[1].capsules = {{Vector3d::Zero(), Vector3d(kLength, 0, 0), 0.0002}};
+  EffectorPosture p{{"hinge", 0.0}};
+  ASSERT_TRUE(closeByAdvancement(thin, needle, p, Isometry3d::Identity(), "hinge", 1.5));
+  EXPECT_LT(p.at("hinge"), q45);
+  EXPECT_GE(linksSignedDistance(thin, needle, p, Isometry3d::Identity(), {1}), 0.0);
+
+  // A slider: the finger moved down along -Z by its DOF travels exactly its gap.
+  EffectorModel slider = finger();
+  slider.links[1].dofs = {{"slide", -Vector3d::UnitZ(), 0.0, 0.2, true}};
+  EffectorPosture s{{"slide", 0.0}};
+  ASSERT_TRUE(closeByAdvancement(object, slider, s, Isometry3d::Identity(), "slide", 0.2));
+  EXPECT_NEAR(s.at("slide"), kDepth - kRadius, kContactResolution_m);
+  EXPECT_LE(s.at("slide"), kDepth - kRadius);
+}
+
 }  // namespace
 }  // namespace intent::planner
