@@ -74,8 +74,8 @@ struct Scene {
 
 // Wall-clock cost of the last render() call, split by stage.
 struct RenderTimings {
-  double draw_s = 0;      // shadow + main pass, until the GPU (llvmpipe) finished
-  double readback_s = 0;  // resolve + glReadPixels + row flip
+  double draw_s = 0;      // issuing the shadow and main passes (no glFinish: llvmpipe rasterises on)
+  double readback_s = 0;  // resolve + glReadPixels, including the wait for rasterisation to end
 };
 
 class Renderer {

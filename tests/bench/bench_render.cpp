@@ -1,14 +1,18 @@
 // bench_render: one JSON line per case.
 //   case "frame":   end-to-end frames/s writing PNGs (draw + read-back on this thread, encode
-//                   on the FrameWriter's worker), with the per-stage medians;
-//   case "encode":  one 1280x720 frame encoded by libspng (fast and small) and by
-//                   stb_image_write (the peer), same pixels, same run;
+//                   on the FrameWriter's worker), with the per-stage medians (draw = issuing
+//                   the passes; read-back includes waiting for llvmpipe to finish them);
+//   case "encode":  one 1280x720 frame encoded by engine::encodePng fast ("spng_fast": now
+//                   libdeflate) and small (libspng level 6) and by stb_image_write (the peer);
 //   case "shot":    a whole shot end to end, as `intent render` does it: the glasses task
 //                   compiled and loaded, animated (the synthetic rehearsal motion until the
 //                   planner's motion is bound: "animation":"synthetic"), every frame rendered
 //                   and written - PNGs at preview and final quality, and an H.264 video -
 //                   with Blender (Debian, Workbench with shadows, under xvfb-run) rendering
-//                   the same models and camera at the same size as the peer.
+//                   the same shot exported by Intent's glTF writer (models, camera, animation)
+//                   at the same size as the peer, and a "shot_vs_blender" line with the ratios.
+//                   Every shot line has "render_cpu_ms_per_frame" (this process's CPU, all
+//                   threads, for the render alone) and the 1-minute "load" average.
 // Usage: bench_render [--frames N] [--size WxH] [--msaa N] [--shadow-map N] [--no-ground]
 //                     [--shot-seconds S] [--only-shot] [--no-planned] [--no-blender]
 //                     [--blender-frames N]
