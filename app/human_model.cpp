@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <set>
 #include <stdexcept>
 
@@ -106,14 +107,14 @@ class Skeleton {
 
  private:
   const ActorSpec& actor_;
-  const engine::Model& model_;
   static std::string formatBoneScale(double v) {
     char text[32];
     std::snprintf(text, sizeof text, "%g", v);
     return text;
   }
-  std::vector<Isometry3d> rest_;  // model_from_node at rest, rotation part
+  const engine::Model& model_;
   double bone_scale_ = 1.0;
+  std::vector<Isometry3d> rest_;  // model_from_node at rest, rotation part
   std::vector<bool> scale_ok_;
 };
 
@@ -149,11 +150,17 @@ planner::LinkCapsule fitCapsule(const std::vector<Vector3d>& pts) {
   return c;
 }
 
-// Per node, the rest-pose (skinned) vertices, model frame, that weight that node most.
-std::vector<std::vector<Vector3d>> verticesByStrongestBone(const engine::Model& model) {
-  std::vector<std::vector<Vector3d>> owned(model.nodes.size());
+// Every skinned vertex at rest (model frame) with the node that weights it most, per mesh.
+struct RestVertices {
+  std::vector<std::vector<Vector3d>> position;  // [mesh][vertex]
+  std::vector<std::vector<int>> owner;          // [mesh][vertex] node index; -1: not skinned
+};
+RestVertices restVertices(const engine::Model& model) {
+  RestVertices out;
   const std::vector<Eigen::Affine3f> world = engine::Pose(model).worldTransforms();
   for (const engine::Mesh& mesh : model.meshes) {
+    out.position.emplace_back();
+    out.owner.emplace_back();
     if (mesh.skin < 0 || mesh.joints.size() != mesh.positions.size()) continue;
     const engine::Skin& skin = model.skins[static_cast<size_t>(mesh.skin)];
     const std::vector<Eigen::Matrix4f> skinning = engine::skinMatrices(skin, world);
@@ -168,11 +175,45 @@ std::vector<std::vector<Vector3d>> verticesByStrongestBone(const engine::Model& 
         blended += w * (skinning[mesh.joints[v][k]] * p);
         if (w > mesh.weights[v][strongest]) strongest = k;
       }
-      const int node = skin.joints[mesh.joints[v][strongest]];
-      owned[static_cast<size_t>(node)].push_back(blended.head<3>().cast<double>());
+      out.position.back().push_back(blended.head<3>().cast<double>());
+      out.owner.back().push_back(skin.joints[mesh.joints[v][strongest]]);
     }
   }
+  return out;
+}
+
+// Per node, the rest-pose (skinned) vertices, model frame, that weight that node most.
+std::vector<std::vector<Vector3d>> verticesByStrongestBone(const engine::Model& model) {
+  std::vector<std::vector<Vector3d>> owned(model.nodes.size());
+  const RestVertices rest = restVertices(model);
+  for (size_t m = 0; m < rest.position.size(); ++m)
+    for (size_t v = 0; v < rest.position[m].size(); ++v)
+      owned[static_cast<size_t>(rest.owner[m][v])].push_back(rest.position[m][v]);
   return owned;
+}
+
+// The skin of one bone at rest, model frame: every triangle with a vertex that `node` weights
+// most (the seam to the neighbouring bone included, so the surface has no gap there).
+planner::TriangleMesh skinTrianglesOf(const engine::Model& model, const RestVertices& rest,
+                                      int node) {
+  planner::TriangleMesh out;
+  for (size_t m = 0; m < model.meshes.size(); ++m) {
+    if (rest.owner[m].empty()) continue;
+    const std::vector<std::uint32_t>& indices = model.meshes[m].indices;
+    std::map<std::uint32_t, int> index_of;
+    auto vertex = [&](std::uint32_t v) {
+      const auto [it, added] = index_of.emplace(v, static_cast<int>(out.vertices.size()));
+      if (added) out.vertices.push_back(rest.position[m][v]);
+      return it->second;
+    };
+    for (size_t t = 0; t + 2 < indices.size(); t += 3) {
+      const std::uint32_t a = indices[t], b = indices[t + 1], c = indices[t + 2];
+      if (rest.owner[m][a] != node && rest.owner[m][b] != node && rest.owner[m][c] != node)
+        continue;
+      out.triangles.emplace_back(vertex(a), vertex(b), vertex(c));
+    }
+  }
+  return out;
 }
 
 // Squared distance between segments p0-p1 and q0-q1 (Ericson, Real-Time Collision Detection
@@ -253,6 +294,7 @@ struct PlacedCapsule {
   int link = -1;
   Vector3d a, b;  // link frame
   double radius_m = 0;
+  Isometry3d link_from_model = Isometry3d::Identity();  // the bone's link at rest
 };
 
 }  // namespace
@@ -304,6 +346,7 @@ HumanActor buildHumanActor(const ActorSpec& actor, const engine::Model& model, c
   HumanActor out;
   HumanRig& bind = out.rig;
   bind.from_rig_file = rig.has_value();
+  bind.bone_scale = bone_scale;
 
   // 1. The torso frame in the model: on the swivel axis at seat height, facing the model's +X.
   const Isometry3d world_from_model = actor.world_from_base;
@@ -346,7 +389,6 @@ HumanActor buildHumanActor(const ActorSpec& actor, const engine::Model& model, c
   const Isometry3d& torso_from_model = bind.torso_from_model;
   const Matrix3d torso_from_model_r = torso_from_model.linear();
   auto toTorso = [&](const Vector3d& p) { return Vector3d(torso_from_model * p); };
-  bind.bone_scale = bone_scale;
 
   // 2. Per side: arm parameters from the joint centres, the hand's frame, the bind posture.
   struct Side {
@@ -550,13 +592,35 @@ HumanActor buildHumanActor(const ActorSpec& actor, const engine::Model& model, c
     pc.a = link_from_bone * c.a;
     pc.b = link_from_bone * c.b;
     pc.radius_m = c.radius_m;
+    pc.link_from_model = link_from_bone * Eigen::Translation3d(-skeleton.head(node));
     capsules.push_back(pc);
   };
+  // Bones that collide as their own skin (rig `skin: true`): triangle meshes, link frame.
+  std::vector<std::pair<std::string, planner::LinkGeometrySpec>> skins;
   if (rig) {
+    std::optional<RestVertices> rest;
     for (const RigBone& rb : rig->bones) {
       if (!rb.collision) continue;
       const auto node = skeleton.find(rb.name);
       if (!node) continue;
+      if (rb.collision_skin) {
+        if (!rest) rest = restVertices(model);
+        planner::LinkGeometrySpec skin;
+        skin.mesh = skinTrianglesOf(model, *rest, *node);
+        if (skin.mesh.triangles.empty())
+          throw InputError(actor.where, "bone '" + rb.name + "' of " + actor.asset.string() +
+                                            " collides as its skin (rig file, skin: true) but "
+                                            "no skin vertex weights it most");
+        // Its capsule still decides which bodies touch it at rest (the pairs below).
+        place(*node, rb.name, rb.parent,
+              {0, rb.collision->a, rb.collision->b, rb.collision->radius_m});
+        const PlacedCapsule& pc = capsules.back();
+        skin.link = pc.link;
+        for (Vector3d& v : skin.mesh.vertices) v = pc.link_from_model * v;
+        skin.mesh.name = actor.name + "/" + rb.name;
+        skins.push_back({rb.name, std::move(skin)});
+        continue;
+      }
       // Hand bones: the hand's own capsules (several for the palm) where the rig gives them.
       if (!rb.collision_parts.empty()) {
         for (const RigCapsule& c : rb.collision_parts)
@@ -579,10 +643,13 @@ HumanActor buildHumanActor(const ActorSpec& actor, const engine::Model& model, c
     }
   }
   out.capsules.clear();
+  std::set<std::string> skin_bones;
+  for (const auto& [bone, skin] : skins) skin_bones.insert(bone);
   std::map<int, planner::TriangleMesh> link_meshes;
   for (const PlacedCapsule& c : capsules) {
     planner::LinkCapsule lc{c.link, c.a, c.b, c.radius_m};
     out.capsules.push_back({c.bone, lc});
+    if (skin_bones.count(c.bone)) continue;  // collides as its skin instead
     planner::TriangleMesh& mesh = link_meshes[c.link];
     const Vector3d ab = c.b - c.a;
     const double length = std::max(ab.norm(), 1e-6);
@@ -599,11 +666,14 @@ HumanActor buildHumanActor(const ActorSpec& actor, const engine::Model& model, c
     mesh.name = actor.name + "/" + tree.linkName(link);
     am.links.push_back({link, std::move(mesh), Isometry3d::Identity()});
   }
+  for (auto& [bone, skin] : skins) am.links.push_back(std::move(skin));
   // Pairs of link bodies that touch at the rest pose, or whose bones are parent and child:
-  // never checked against each other (the usual "adjacent or in contact by default" rule).
-  std::map<std::string, int> link_of_bone;
-  for (const PlacedCapsule& c : capsules) link_of_bone[c.bone] = c.link;
-  std::set<std::pair<int, int>> allowed;
+  // never checked against each other (the usual "adjacent or in contact by default" rule). A
+  // skin body is its own body on its link; its capsule decides its pairs.
+  auto bodyName = [&](const PlacedCapsule& c) {
+    return actor.name + "/" + (skin_bones.count(c.bone) ? c.bone : tree.linkName(c.link));
+  };
+  std::set<std::pair<std::string, std::string>> allowed;
   for (size_t i = 0; i < capsules.size(); ++i)
     for (size_t j = i + 1; j < capsules.size(); ++j) {
       const PlacedCapsule &a = capsules[i], &b = capsules[j];
@@ -614,11 +684,13 @@ HumanActor buildHumanActor(const ActorSpec& actor, const engine::Model& model, c
                      b1 = seat_from_link[static_cast<size_t>(b.link)] * b.b;
       const bool related = a.parent_bone == b.bone || b.parent_bone == a.bone;
       if (related || segmentDistance(a0, a1, b0, b1) < a.radius_m + b.radius_m)
-        allowed.insert({std::min(a.link, b.link), std::max(a.link, b.link)});
+      {
+        std::string first = bodyName(a), second = bodyName(b);
+        if (second < first) std::swap(first, second);
+        allowed.insert({first, second});
+      }
     }
-  for (const auto& [a, b] : allowed)
-    out.allowed_self_contacts.push_back(
-        {actor.name + "/" + tree.linkName(a), actor.name + "/" + tree.linkName(b)});
+  out.allowed_self_contacts.assign(allowed.begin(), allowed.end());
 
   // 6. The mechanism, its rest configuration and contact links.
   am.human = body;

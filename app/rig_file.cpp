@@ -44,10 +44,17 @@ RigCapsule readOneCapsule(const YamlDocument& doc, const YAML::Node& node,
 }
 
 // collision: {capsule: {...}} and, for hand bones, also capsules: [{...}, ...], the hand's own
-// shape (several for the palm).
+// shape (several for the palm); `skin: true` where the planner collides the bone as its own
+// skin triangles (the head, which the capsule fits too loosely for worn glasses).
 RigCapsule readCapsule(const YamlDocument& doc, const YAML::Node& node, const std::string& what,
-                       std::vector<RigCapsule>& parts) {
-  const YamlMap collision(doc, node, "the collision of " + what, {"capsule"}, {"capsules"});
+                       std::vector<RigCapsule>& parts, bool& skin) {
+  const YamlMap collision(doc, node, "the collision of " + what, {"capsule"}, {"capsules", "skin"});
+  if (collision.has("skin")) {
+    const YAML::Node flag = collision.get("skin");
+    if (!flag.IsScalar() || (flag.Scalar() != "true" && flag.Scalar() != "false"))
+      doc.fail(flag, "skin of the collision of " + what + " must be true or false");
+    skin = flag.Scalar() == "true";
+  }
   if (collision.has("capsules")) {
     const YAML::Node list = collision.get("capsules");
     if (!list.IsSequence() || list.size() == 0)
@@ -128,7 +135,8 @@ void readBones(const YamlDocument& doc, const YAML::Node& list, RigFile& rig) {
       bone.dofs.push_back(std::move(dof));
     }
     if (f.has("collision"))
-      bone.collision = readCapsule(doc, f.get("collision"), what, bone.collision_parts);
+      bone.collision =
+          readCapsule(doc, f.get("collision"), what, bone.collision_parts, bone.collision_skin);
     rig.bones.push_back(std::move(bone));
   }
 }
@@ -327,14 +335,6 @@ RigFile readRigFile(const fs::path& path) {
   return parseRigFile(readTextFile(path.string()), path.string(), path.parent_path());
 }
 
-std::optional<fs::path> rigFileFor(const fs::path& model) {
-  fs::path rig = model;
-  rig.replace_extension(".rig.yaml");
-  std::error_code ec;
-  if (fs::is_regular_file(rig, ec)) return rig;
-  return std::nullopt;
-}
-
 RigFile scaledRigFile(RigFile rig, double factor) {
   if (!(factor > 0) || !std::isfinite(factor))
     throw std::invalid_argument("scaledRigFile: the factor must be positive and finite");
@@ -359,6 +359,14 @@ RigFile scaledRigFile(RigFile rig, double factor) {
   if (rig.chair) rig.chair->seat_height_m *= factor;
   rig.stature_m *= factor;
   return rig;
+}
+
+std::optional<fs::path> rigFileFor(const fs::path& model) {
+  fs::path rig = model;
+  rig.replace_extension(".rig.yaml");
+  std::error_code ec;
+  if (fs::is_regular_file(rig, ec)) return rig;
+  return std::nullopt;
 }
 
 }  // namespace intent::app

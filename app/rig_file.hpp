@@ -55,6 +55,9 @@ struct RigBone {
   // The hand's own shape where the file gives one (`capsules`: hand bones, several for the
   // palm), else empty; `collision` is then the coarser capsule fitted to the bone's vertices.
   std::vector<RigCapsule> collision_parts;
+  // `skin: true`: the planner collides this bone as the skin triangles it weights most (the
+  // head, where worn glasses sit millimetres off the skin) instead of its capsules.
+  bool collision_skin = false;
 };
 
 // A named hand posture: a value for side-less finger keys (applies to either hand).
@@ -138,14 +141,14 @@ RigFile readRigFile(const std::filesystem::path& path);
 RigFile parseRigFile(std::string_view text, const std::string& file,
                      const std::filesystem::path& folder);
 
-// The rig file that ships with a model (`human.glb` -> `human.rig.yaml` beside it), if any.
-std::optional<std::filesystem::path> rigFileFor(const std::filesystem::path& model);
-
 // The rig scaled by `factor` (a human actor's uniform `scale`/`units`, issue 15), as its model is
 // scaled at import: every length (bone heads and tails, capsules and their radii, the hands'
 // palm and pinch points and pinch gap, sites, the chair's seat height, the stature) times
 // `factor`; angles, limits, axes and directions unchanged. factor must be positive and finite
 // (std::invalid_argument otherwise).
 RigFile scaledRigFile(RigFile rig, double factor);
+
+// The rig file that ships with a model (`human.glb` -> `human.rig.yaml` beside it), if any.
+std::optional<std::filesystem::path> rigFileFor(const std::filesystem::path& model);
 
 }  // namespace intent::app

@@ -45,7 +45,7 @@ bones:
     dofs:
       - {name: flexion, axis: [0, 1, 0], min_deg: -30, max_deg: 30}
       - {name: tilt, axis: [1, 0, 0], min_deg: -30, max_deg: 30}
-    collision: {capsule: {a: [0.003011, -0.000001, 0.095019], b: [0.045698, 0.000032, 0.092654], radius: 0.114541}}  # bone frame, rest
+    collision: {capsule: {a: [0.003011, -0.000001, 0.095019], b: [0.045698, 0.000032, 0.092654], radius: 0.114541}, skin: true}  # bone frame, rest
   - name: leftShoulder
     parent: upperChest
     head: [-0.01, 0.025, 1.04]

@@ -111,6 +111,9 @@ std::string rigFileText(const Skeleton& sk, const std::vector<Vector3d>& positio
           y << (k ? ", " : "") << capsuleText(hand[k].a, hand[k].b, hand[k].radius_m);
         y << "]";
       }
+      // The head collides as its own skin: worn glasses sit 3.6 mm outside the ears and 12 mm
+      // in front of the eyes, well inside the capsule fitted to the head's vertices.
+      if (b.name == "head") y << ", skin: true";
       y << "}  # bone frame, rest\n";
     }
   }

@@ -6,7 +6,7 @@ name: bar_swap
 fps: 24
 camera: {position: [2.0, -1.3, 1.6], look_at: [0.4, 0.0, 0.9], fov: 40}
 props:
-  - {name: table, asset: ../props/table.glb, position: [0.8, 0, 0]}
+  - {name: table, asset: ../props/table.glb, position: [0.62, 0, 0]}
   - {name: chair, asset: ../props/swivel_chair.glb, position: [0, 0, 0]}
 actors:
   - name: human

@@ -5,7 +5,7 @@ name: chess_box
 fps: 24
 camera: {position: [0.75, -2.4, 1.7], look_at: [0.75, 0.0, 0.85], fov: 45}
 props:
-  - {name: table, asset: ../props/table.glb, position: [0.8, 0, 0]}
+  - {name: table, asset: ../props/table.glb, position: [0.62, 0, 0]}
   - {name: chair, asset: ../props/swivel_chair.glb, position: [0, 0, 0]}
 actors:
   - name: human
@@ -16,7 +16,7 @@ actors:
     rest: arms_out
   - name: robot
     urdf: ../robots/arm6/arm6.urdf
-    position: [1.45, 0, 0]             # on the floor across the table, facing the human
+    position: [1.27, 0, 0]             # on the floor across the table, facing the human
     yaw: 180
     rest: vertical                     # arm6.limits.yaml: named_configurations.vertical
 objects:

@@ -4,7 +4,7 @@ name: glasses_on_head
 fps: 24
 camera: {position: [1.9, -1.5, 1.5], look_at: [0.35, 0.0, 0.95], fov: 40}
 props:
-  - {name: table, asset: ../props/table.glb, position: [0.8, 0, 0]}
+  - {name: table, asset: ../props/table.glb, position: [0.62, 0, 0]}
   - {name: chair, asset: ../props/swivel_chair.glb, position: [0, 0, 0]}
 actors:
   - name: human

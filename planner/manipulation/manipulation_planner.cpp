@@ -45,6 +45,7 @@ struct Piece {
   bool resting = false;                        // the object rests during the piece
   std::vector<int> grasp_after;                // scene arms that grasp at its end
   std::vector<int> release_before;             // scene arms that let go at its start
+  bool after_goal = false;  // the release at the goal: a resting object is on its goal support
 };
 
 std::string assignmentName(const ManipulationScene& scene, const GraspAssignment& a) {
@@ -77,6 +78,8 @@ class TaskPlanner {
     const ObjectModel& object = problem_.objects[goal_.object];
     const std::string who = object.name + ": ";
     X0_ = state_.world_from_object[goal_.object];
+    for (const Eigen::Vector3d& v : object.mesh.vertices)
+      object_radius_ = std::max(object_radius_, v.norm());
     support0_ = scene_.findBody(state_.support[goal_.object]);
     held_ = !state_.holders[goal_.object].empty();
 
@@ -91,7 +94,7 @@ class TaskPlanner {
         const int a = scene_.findArm(holders[h].mechanism, holders[h].arm);
         const SceneArm& arm = scene_.arms()[a];
         Eigen::VectorXd q(arm.arm_variables.size());
-        for (std::size_t k = 0; k < q.size(); ++k)
+        for (std::size_t k = 0; k < arm.arm_variables.size(); ++k)
           q[k] = state_.mechanism_q[arm.mechanism][arm.arm_variables[k]];
         current_[a] = {state_.holder_grasps[goal_.object][h], holders[h].effector_index, q};
         posed.assignment.arms.push_back(holders[h]);
@@ -169,6 +172,15 @@ class TaskPlanner {
   const HoldState& finalHolding() const { return final_holding_; }
   const Eigen::Isometry3d& finalPose() const { return final_pose_; }
   BodyId finalSupport() const { return final_support_; }
+  // What the object rests on after the task: a prop's name, the site it was put on when that
+  // site is on an actor's body (worn), or "" when it is held.
+  std::string finalSupportName() const {
+    if (!final_holding_.empty() && !attached(final_holding_).empty()) return "";
+    if (final_support_ >= 0) return scene_.world().body(final_support_).name;
+    if (goal_.site >= 0 && problem_.sites[goal_.site].actor >= 0)
+      return problem_.sites[goal_.site].name;
+    return state_.support[goal_.object];
+  }
   const ManipulationScene& scene() const { return scene_; }
   // Collision queries run on this task's context.
   std::int64_t collisionChecks() const { return context_.collisionChecks(); }
@@ -251,7 +263,13 @@ class TaskPlanner {
           if (std::abs(s - q[v]) < 1e-9) break;
           q[v] = s;
         }
+        // Worn (a site on an actor's body): the object slides on along a straight approach.
+        const Status a = wornApproach(site, q, goal);
+        if (!a.ok()) return a;
       }
+      if (!objectClear(goal))
+        return Status::failure(StatusCode::kNoSolution,
+                               "the goal '" + site.name + "' puts it inside an obstacle");
       release = goal_.verb == Verb::kPut;
       return Status::success();
     }
@@ -306,6 +324,63 @@ class TaskPlanner {
     return Status::failure(StatusCode::kInvalidInput, "the task '" + goal_.text + "' has no goal");
   }
 
+  // The object alone at x, clear of the static world and of every actor in its idle
+  // configuration (what the object-path search requires of each of its cells).
+  bool objectClear(const Eigen::Isometry3d& x) {
+    WorldState& w = context_.scratchState();
+    w.arm_q = scene_.idleConfiguration(x);
+    w.world_from_object = x;
+    w.allowed = AllowedContacts{};
+    return !context_.inCollision(w);
+  }
+
+  // A site on an actor's body (glasses on the head): the object cannot be routed into the pose
+  // by the lattice search (it straddles the body with millimetres to spare), so it comes to an
+  // approach pose backed out along a straight line and slides on from there. The line: the
+  // actor's facing (a human's torso forward, horizontal), else straight up; the distance: the
+  // object's extent along it plus two cells, lengthened cell by cell (to its diameter) until
+  // the approach pose and every cell-sized step of the slide are clear of the world.
+  Status wornApproach(const SiteModel& site, const Eigen::VectorXd& q,
+                      const Eigen::Isometry3d& goal) {
+    const ActorModel& actor = problem_.actors[site.actor];
+    std::vector<Eigen::Vector3d> directions;
+    if (actor.human) {
+      Eigen::Vector3d forward =
+          scene_.linkPose(site.actor, q, actor.human->torsoLink()).linear().col(1);
+      forward.z() = 0;
+      if (forward.norm() > 1e-6) directions.push_back(forward.normalized());
+    }
+    directions.push_back(Eigen::Vector3d::UnitZ());
+    const TriangleMesh& mesh = problem_.objects[goal_.object].mesh;
+    double radius = 0;
+    for (const Eigen::Vector3d& v : mesh.vertices) radius = std::max(radius, v.norm());
+    const double cell = settings_.object_path.cell_m;
+    for (const Eigen::Vector3d& dir : directions) {
+      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+      for (const Eigen::Vector3d& v : mesh.vertices) {
+        const double t = (goal.linear() * v).dot(dir);
+        lo = std::min(lo, t);
+        hi = std::max(hi, t);
+      }
+      for (double d = hi - lo + 2 * cell; d <= 2 * radius + 4 * cell; d += cell) {
+        bool clear = true;
+        const int steps = static_cast<int>(std::ceil(d / cell));
+        for (int s = steps; s >= 1 && clear; --s) {
+          Eigen::Isometry3d x = goal;
+          x.translation() += dir * (d * s / steps);
+          clear = objectClear(x);
+        }
+        if (!clear) continue;
+        approach_ = goal;
+        approach_->translation() += dir * d;
+        return Status::success();
+      }
+    }
+    return Status::failure(StatusCode::kNoSolution,
+                           "no straight approach onto the site '" + site.name +
+                               "' is clear of the actor's body (tried its facing and from above)");
+  }
+
   // The list pruned from one node to pose x (straight moves: lift and lower).
   std::vector<PathEntry> pruneStraight(const PathNode& from, const Eigen::Isometry3d& x,
                                        BodyId support) {
@@ -326,7 +401,10 @@ class TaskPlanner {
 
   // Straight vertical move in steps of at most one cell; the node at `touching` (0 or last)
   // may touch `support`.
-  bool straight(std::vector<PathNode>& nodes, const Eigen::Isometry3d& to, BodyId support_at_end) {
+  // With `regrasp_points`, a step whose list would vanish makes the node before it a regrasp
+  // point instead (its list reset to every assignment feasible there, once per node).
+  bool straight(std::vector<PathNode>& nodes, const Eigen::Isometry3d& to, BodyId support_at_end,
+                bool regrasp_points = false) {
     const Eigen::Isometry3d from = nodes.back().world_from_object;
     const double d = (to.translation() - from.translation()).norm();
     const int steps = std::max(1, static_cast<int>(std::ceil(d / settings_.object_path.cell_m)));
@@ -336,6 +414,16 @@ class TaskPlanner {
       PathNode node;
       node.world_from_object = x;
       node.list = pruneStraight(nodes.back(), x, s == steps ? support_at_end : -1);
+      if (node.list.empty() && regrasp_points && nodes.size() > 1 && !nodes.back().reset) {
+        PathNode& here = nodes.back();
+        std::vector<PosedAssignment> all =
+            assigner_.enumerate(context_, here.world_from_object, nullptr, &stats_.ik_calls);
+        here.arriving = std::move(here.list);
+        here.list.clear();
+        for (PosedAssignment& p : all) here.list.push_back({std::move(p), -1, false});
+        here.reset = true;
+        node.list = pruneStraight(here, x, s == steps ? support_at_end : -1);
+      }
       if (node.list.empty()) return false;
       nodes.push_back(std::move(node));
     }
@@ -361,6 +449,7 @@ class TaskPlanner {
                                "object path: no grasp can lift it off its support");
     }
     if (goal_support >= 0) end.translation() += up;
+    if (approach_) end = *approach_;
     const double remaining =
         settings_.time_limit_s - std::chrono::duration<double>(Clock::now() - run_start_).count();
     if (remaining <= 0) return Status::failure(StatusCode::kTimeout, "object path: time limit");
@@ -389,7 +478,26 @@ class TaskPlanner {
     if (goal_support >= 0 && !straight(nodes, goal, goal_support))
       return Status::failure(StatusCode::kNoSolution,
                              "object path: no grasp can lower it onto the goal");
+    if (approach_ && !slideOn(nodes, goal)) {
+      AssignmentCounts at_goal;
+      assigner_.enumerate(context_, goal, &at_goal, &stats_.ik_calls);
+      return Status::failure(StatusCode::kNoSolution,
+                             "object path: no grasp can slide it from its approach pose onto "
+                             "the site (at the site: " + at_goal.describe() + ")");
+    }
     return Status::success();
+  }
+
+  // The straight slide from the approach pose (nodes.back()) onto a worn goal. Where no grasp
+  // carried so far survives the next step, that node becomes a regrasp point: a hand takes the
+  // glasses by a temple near the hinge, as in Koga et al.'s Fig. 1.
+  bool slideOn(std::vector<PathNode>& nodes, const Eigen::Isometry3d& goal) {
+    const std::size_t at = nodes.size();
+    const PathNode approach = nodes.back();
+    if (straight(nodes, goal, -1, true)) return true;
+    nodes.resize(at);
+    nodes.back() = approach;
+    return false;
   }
 
   // ---- Configurations of holding states ----
@@ -668,6 +776,56 @@ class TaskPlanner {
     return out;
   }
 
+  // One configuration of a transfer: the object at x held by posture p (from node `node`).
+  struct Carried {
+    PosedAssignment posture;
+    Eigen::Isometry3d x;
+    Config q;
+    int node;  // the path node it is, or the node ending the interval it was inserted in
+  };
+
+  // The largest distance of an object point from where the holders of `ref` would put it at
+  // joint values q, with the object at x (each holder's grip as it is at ref).
+  double graspDrift(const Carried& ref, const Config& q, const Eigen::Isometry3d& x) const {
+    double worst = 0;
+    for (int a : ref.posture.scene_arms) {
+      const SceneArm& arm = scene_.arms()[a];
+      const Eigen::Isometry3d grip =
+          scene_.linkPose(arm.mechanism, ref.q[arm.mechanism], arm.effector_link).inverse() * ref.x;
+      const Eigen::Isometry3d d =
+          x.inverse() * scene_.linkPose(arm.mechanism, q[arm.mechanism], arm.effector_link) * grip;
+      worst = std::max(worst, d.translation().norm() +
+                                  object_radius_ * Eigen::AngleAxisd(d.rotation()).angle());
+    }
+    return worst;
+  }
+
+  // Between two carried configurations, inserts IK postures (each nearest its predecessor) at
+  // the interpolated object poses until linear joint interpolation keeps every holding effector
+  // within settings_.max_grasp_drift_m of its grasp: a coarse step with the chair turning (the
+  // hand moves on an arc, the object on its chord) would otherwise let the object slip in the
+  // hand. False where a midpoint has no continuous posture.
+  bool densify(const Carried& a, const Carried& b, int depth, std::vector<Carried>& out) {
+    Config mid_q(a.q.size());
+    for (std::size_t m = 0; m < a.q.size(); ++m) mid_q[m] = 0.5 * (a.q[m] + b.q[m]);
+    Eigen::Isometry3d mid_x = Eigen::Isometry3d::Identity();
+    mid_x.translation() = 0.5 * (a.x.translation() + b.x.translation());
+    mid_x.linear() = Eigen::Quaterniond(a.x.rotation())
+                         .slerp(0.5, Eigen::Quaterniond(b.x.rotation()))
+                         .toRotationMatrix();
+    if (graspDrift(b, mid_q, mid_x) <= settings_.max_grasp_drift_m) {
+      out.push_back(b);
+      return true;
+    }
+    if (depth == 0) return false;
+    Carried mid{PosedAssignment{}, mid_x, {}, b.node};
+    if (assigner_.track(a.posture, mid_x, settings_.object_path.continuity_rad, mid.posture,
+                        &stats_.ik_calls) != Infeasibility::kFeasible)
+      return false;
+    mid.q = assigner_.configuration(mid.posture, mid_x);
+    return densify(a, mid, depth - 1, out) && densify(mid, b, depth - 1, out);
+  }
+
   // Validates a layer's transfer with the object held; returns its piece.
   std::optional<Piece> transfer(const std::vector<PathNode>& nodes, int first, int last,
                                 const std::vector<PosedAssignment>& postures) {
@@ -679,10 +837,22 @@ class TaskPlanner {
     const SceneArm& holder = scene_.arms()[postures.front().scene_arms.front()];
     std::vector<int> all_arms;
     for (int m = 0; m < scene_.world().armCount(); ++m) all_arms.push_back(m);
+    std::vector<Carried> carried;
     for (int i = first; i <= last; ++i) {
-      piece.path.push_back(
-          assigner_.configuration(postures[i - first], nodes[i].world_from_object));
-      piece.object_pose.push_back(nodes[i].world_from_object);
+      Carried c{postures[i - first], nodes[i].world_from_object,
+                assigner_.configuration(postures[i - first], nodes[i].world_from_object), i};
+      if (carried.empty()) {
+        carried.push_back(std::move(c));
+      } else if (c.posture.assignment.grasp_id != carried.back().posture.assignment.grasp_id) {
+        carried.push_back(std::move(c));  // a slide to a neighbouring grasp: no interpolation
+      } else {
+        const Carried previous = carried.back();
+        if (!densify(previous, c, 6, carried)) return std::nullopt;
+      }
+    }
+    for (const Carried& c : carried) {
+      piece.path.push_back(c.q);
+      piece.object_pose.push_back(c.x);
     }
     const Eigen::Isometry3d link_from_object =
         scene_
@@ -701,27 +871,27 @@ class TaskPlanner {
       return out;
     };
     const int n_nodes = static_cast<int>(nodes.size());
-    for (int i = first + 1; i <= last; ++i) {
-      // The grasp may slide between entries: validate each piece with its own holders.
-      const PosedAssignment& p = postures[i - first];
+    for (std::size_t k = 1; k < carried.size(); ++k) {
+      // The grasp may slide between entries: validate each piece with its own holders. The
+      // interval belongs to path nodes i-1 -> i (for the support rules).
+      const int i = carried[k].node;
+      const PosedAssignment& p = carried[k].posture;
       const bool touches_support =
           (i - 1 == 0 && support0_ >= 0 && !held_) || (i == n_nodes - 1 && goal_support_ >= 0);
       const BodyId support = i - 1 == 0 && support0_ >= 0 && !held_ ? support0_ : goal_support_;
-      WorldState base =
-          scene_.worldState(piece.path[i - 1 - first], nodes[i - 1].world_from_object);
+      WorldState base = scene_.worldState(piece.path[k - 1], carried[k - 1].x);
       base.allowed = scene_.allowedFor(p.scene_arms, touches_support ? support : -1);
       const Eigen::Isometry3d held_from_object =
           p.assignment.grasp_id == postures.front().assignment.grasp_id
               ? link_from_object
-              : scene_.linkPose(holder.mechanism, piece.path[i - 1 - first][holder.mechanism],
+              : scene_.linkPose(holder.mechanism, piece.path[k - 1][holder.mechanism],
                                 holder.effector_link)
                         .inverse() *
-                    nodes[i - 1].world_from_object;
+                    carried[k - 1].x;
       ArmJointSpace space(scene_.world(), all_arms, base,
                           HeldObject{holder.mechanism, holder.effector_link, held_from_object});
       MotionValidator validator(space, settings_.validator);
-      if (!validator.checkMotion(context_, flat(piece.path[i - 1 - first]),
-                                 flat(piece.path[i - first])))
+      if (!validator.checkMotion(context_, flat(piece.path[k - 1]), flat(piece.path[k])))
         return std::nullopt;
     }
     return piece;
@@ -780,11 +950,13 @@ class TaskPlanner {
       // The end of the task.
       const Eigen::Isometry3d xg = nodes[last].world_from_object;
       if (release) {
+        const std::size_t before = pieces.size();
         if (!regrasp(end, HoldState(scene_.arms().size()), xg, goal_support_, true, {}, pieces,
                      why)) {
           last_why = "release at the goal: " + why;
           continue;
         }
+        for (std::size_t i = before; i < pieces.size(); ++i) pieces[i].after_goal = true;
         final_holding_ = HoldState(scene_.arms().size());
         final_support_ = goal_support_;
       } else if (!receivers.empty()) {
@@ -869,6 +1041,8 @@ class TaskPlanner {
   BodyId support0_ = -1, goal_support_ = -1;
   bool held_ = false;
   std::optional<Piece> swivel_piece_;
+  std::optional<Eigen::Isometry3d> approach_;  // worn goals: where the slide on begins
+  double object_radius_ = 0;                   // the object's farthest point from its origin
   HoldState current_;
   Config final_config_;
   HoldState final_holding_;
@@ -904,11 +1078,20 @@ ManipulationPlan planManipulation(const ManipulationProblem& problem,
     }
     // Pieces -> segments, with whole-scene waypoints and grasp/release events.
     const ManipulationScene& scene = planner.scene();
+    // Objects worn on an actor (resting on a site of its body) ride on their link.
+    std::vector<std::pair<int, const SiteModel*>> worn;
+    for (int o = 0; o < static_cast<int>(problem.objects.size()); ++o)
+      for (const SiteModel& site : problem.sites)
+        if (o != goal.object && site.actor >= 0 && site.name == state.support[o])
+          worn.push_back({o, &site});
     auto waypoint = [&](const Config& q, const Eigen::Isometry3d& x) {
       PlanWaypoint w;
       w.mechanism_q = q;
       w.world_from_object = state.world_from_object;
       w.world_from_object[goal.object] = x;
+      for (const auto& [o, site] : worn)
+        w.world_from_object[o] = scene.linkPose(site->actor, q[site->actor], site->link) *
+                                 site->parent_from_site;
       return w;
     };
     auto event = [&](PlanEvent::Kind kind, int a, const Config& q, const Eigen::Isometry3d& x,
@@ -950,8 +1133,8 @@ ManipulationPlan planManipulation(const ManipulationProblem& problem,
               hold.grasp_ids.push_back(piece.holding[a].grasp);
             }
           if (hold.holders.empty())
-            hold.support = state.support[o].empty() && planner.finalSupport() >= 0
-                               ? scene.world().body(planner.finalSupport()).name
+            hold.support = piece.after_goal || state.support[o].empty()
+                               ? planner.finalSupportName()
                                : state.support[o];
         } else {
           hold.holders = state.holders[o];
@@ -988,10 +1171,7 @@ ManipulationPlan planManipulation(const ManipulationProblem& problem,
             {scene.arms()[a].mechanism, scene.arms()[a].arm, planner.finalHolding()[a].effector});
         state.holder_grasps[goal.object].push_back(planner.finalHolding()[a].grasp);
       }
-    state.support[goal.object] =
-        state.holders[goal.object].empty() && planner.finalSupport() >= 0
-            ? scene.world().body(planner.finalSupport()).name
-            : (state.holders[goal.object].empty() ? state.support[goal.object] : "");
+    state.support[goal.object] = planner.finalSupportName();
   }
   plan.stats.total_s = seconds(t0);
   return plan;

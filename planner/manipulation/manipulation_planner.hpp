@@ -34,6 +34,9 @@ struct ManipulationSettings {
   double transit_time_s = 1.0;          // RRT-Connect budget per transit (s)
   std::int64_t transit_iterations = 0;  // RRT-Connect iteration cap per transit (0: none)
   int smoothing_shortcuts = 60;         // random shortcuts per smoothed transit
+  // Transfers get extra waypoints until interpolating the joints linearly keeps every point of
+  // a held object within this of its grasp (m); the plan validator allows 0.5 mm.
+  double max_grasp_drift_m = 2e-4;
   MotionValidatorSettings validator;    // resolution of every motion check (m)
   SwivelTracking swivel;                // how the chair follows the object
 };

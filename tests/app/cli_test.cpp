@@ -64,7 +64,7 @@ TEST(Cli, UsageErrorsExitTwoWithOneClearLine) {
   EXPECT_EQ(result.exit_code, 2);
   EXPECT_EQ(firstLine(result.err),
             "intent: error: unknown command 'rendr' (did you mean 'render'?); commands: check, "
-            "plan, render, export (see 'intent --help')");
+            "plan, render, export, grasps (see 'intent --help')");
   result = runIntent({"check"});
   EXPECT_EQ(result.exit_code, 2);
   result = runIntent({"check", kSketch, "--frames", "1-2"});

@@ -141,13 +141,13 @@ TEST(PlanningWorld, ChessBoxRobot) {
   EXPECT_EQ(std::find(contact.begin(), contact.end(), "link6"), contact.end());
   // Every URDF link with a <collision> has its mesh: base, 6 links, palm, 3 fingers.
   EXPECT_EQ(robot.links.size(), 11u);
-  // The robot stands at (1.45, 0, 0) turned 180 deg: its tool at the zero configuration is
+  // The robot stands at (1.27, 0, 0) turned 180 deg: its tool at the zero configuration is
   // straight above the base, at the URDF's chain height 0.4 + 0.2604 + 0.4318 + 0.23 + 0.2018
   // + 0.056 + 0.095 = 1.675 m, offset sideways by the shoulder offset -0.15005 (turned: +0.15005).
   const Eigen::Vector3d tool =
       (robot.world_from_base * robot.robot_tree->linkPose(robot.rest_q, arm.effector_link))
           .translation();
-  EXPECT_LT((tool - Eigen::Vector3d(1.45 - 0.0203, 0.15005, 1.675)).norm(), 1e-6) << tool;
+  EXPECT_LT((tool - Eigen::Vector3d(1.27 - 0.0203, 0.15005, 1.675)).norm(), 1e-6) << tool;
   // Three-arm grasps exist in the set (docs/grasp-sets.md: 324).
   const auto& grasps = problem.objects[0].grasps.grasps;
   EXPECT_EQ(std::count_if(grasps.begin(), grasps.end(),

@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <set>
 
 #include "app/plan_command.hpp"
 #include "app/plan_json.hpp"
@@ -81,16 +82,32 @@ TEST(Scenario, PlaceGlassesOnTable) {
   EXPECT_EQ(planToJson(planned.plan, options), planToJson(again.plan, options_again));
 }
 
-// NOT YET SOLVED (disabled, see docs/manipulation.md "Status"): with the shipped table at x = 0.8
-// the glasses are ~0.65 m from the shoulder and out of the arm's reach (no feasible start grasp);
-// with the table pulled in (as in place_glasses.yaml) the planner finds the object path and its
-// layers but no regrasp sequence between layers 1 and 2.
-TEST(Scenario, DISABLED_GlassesOnHead) {
+// The paper's Fig. 1: the glasses are taken from the table, change hands at least once (one
+// hand always holding: the validator checks the holding) and are slid onto the head from in
+// front, where they stay, resting on the head site, when the hands let go.
+TEST(Scenario, GlassesOnHead) {
   const PlannedShot planned = planAndValidate(kTasks / "glasses_on_head.yaml");
-  // Fig. 1: both arms take part and the glasses change hands at least once, one hand always
-  // holding (the validator checks the holding).
+  ASSERT_TRUE(planned.plan.status.ok());
   EXPECT_GE(planned.plan.stats.regrasps, 1);
   EXPECT_GE(countKind(planned.plan, planner::SegmentKind::kRegrasp), 1);
+  // Both arms take part.
+  std::set<int> arms;
+  for (const planner::PlanSegment& s : planned.plan.segments)
+    for (const planner::ObjectHold& h : s.holds)
+      for (const planner::ArmGrasp& a : h.holders) arms.insert(a.arm);
+  EXPECT_EQ(arms.size(), 2u);
+  // After the release the glasses rest on the head site.
+  const planner::PlanSegment& last = planned.plan.segments.back();
+  ASSERT_EQ(last.holds.size(), 1u);
+  EXPECT_TRUE(last.holds[0].holders.empty());
+  EXPECT_EQ(last.holds[0].support, "head");
+  // The validator rejects the plan once the worn glasses are pushed 5 mm into the face (into the
+  // head's skin, the collision shape the worn pose clears by millimetres).
+  const validation::PlanValidator validator(planned.problem);
+  planner::ManipulationPlan broken = planned.plan;
+  for (planner::PlanWaypoint& w : broken.segments.back().path)
+    w.world_from_object[0].translation().x() -= 0.005;
+  EXPECT_FALSE(validator.validate(broken).ok());
 }
 
 // NOT YET SOLVED (disabled, see docs/manipulation.md "Status"): the shipped scene puts the
