@@ -19,8 +19,19 @@ option(INTENT_TESTS "Build the tests" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter)
 if(INTENT_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # -O1 and line tables only (-g1), as sanitizer builds usually are: the reports keep their file
+  # and line, and the build takes a quarter less than at -O2 -g (it follows the -O2 -g of the
+  # build type on the command line, so it wins).
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+                      -O1 -g1)
   add_link_options(-fsanitize=address,undefined)
+endif()
+# LLVM's lld links the ~100 test executables several times faster than GNU ld (scripts/setup
+# installs it); without it the default linker is used.
+include(CheckLinkerFlag)
+check_linker_flag(CXX -fuse-ld=lld INTENT_HAVE_LLD)
+if(INTENT_HAVE_LLD)
+  add_link_options(-fuse-ld=lld)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -12,7 +12,13 @@ if(INTENT_TESTS)
            COMMAND ${CMAKE_COMMAND} -DGENERATOR=$<TARGET_FILE:make_assets>
                    -DSOURCE=${PROJECT_SOURCE_DIR}/assets -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/regenerated
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_regenerated.cmake)
-  set_tests_properties(assets.regenerate_matches_committed PROPERTIES LABELS "unit")
+  # Label unit, except under the sanitizers: the generator is offline tooling (scripts/make-assets)
+  # and regenerating every asset instrumented takes minutes of CI time for no user-facing code.
+  if(INTENT_SANITIZE)
+    set_tests_properties(assets.regenerate_matches_committed PROPERTIES LABELS "assets")
+  else()
+    set_tests_properties(assets.regenerate_matches_committed PROPERTIES LABELS "unit")
+  endif()
 
   # The URDF passes urdfdom's own checker.
   find_program(CHECK_URDF check_urdf)
