@@ -31,9 +31,13 @@ struct ManipulationSettings {
   int regrasp_depth = 4;           // most single-arm changes in one regrasp sequence
   int regrasp_options_per_arm = 12;     // intermediate grasps considered per arm in a regrasp
   int layer_candidates = 24;            // assignments tried per layer in the depth-first search
-  double transit_time_s = 1.0;          // RRT-Connect budget per transit (s)
-  std::int64_t transit_iterations = 0;  // RRT-Connect iteration cap per transit (0: none)
-  int smoothing_shortcuts = 60;         // random shortcuts per smoothed transit
+  // RRT-Connect per transit: an iteration cap, so that the same seed gives the same plan on a
+  // loaded machine, and a wall-clock cap (s) behind it.
+  std::int64_t transit_iterations = 3000;
+  double transit_time_s = 10.0;
+  // Random shortcuts per smoothed transit (each re-checks a whole motion at 1 mm: 60 took
+  // glasses_on_head's transits from 3.6 s to 6.5 s).
+  int smoothing_shortcuts = 20;
   // Transfers get extra waypoints until interpolating the joints linearly keeps every point of
   // a held object within this of its grasp (m); the plan validator allows 0.5 mm.
   double max_grasp_drift_m = 2e-4;

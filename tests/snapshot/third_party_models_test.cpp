@@ -49,7 +49,9 @@ Coverage renderAndMeasure(const fs::path& file) {
   empty.light_bounds = bounds;
   const engine::Image background = renderer().render(empty, camera);
   engine::Scene scene;
-  scene.instances.push_back({renderer().upload(model)});
+  engine::SceneInstance instance;
+  instance.model = renderer().upload(model);
+  scene.instances.push_back(instance);
   const engine::Image image = renderer().render(scene, camera);
 
   Coverage c;

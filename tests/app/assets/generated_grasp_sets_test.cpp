@@ -435,8 +435,12 @@ TEST_P(GeneratedForProps, EveryGraspHoldsAndResistsGravity) {
     EXPECT_GT(families.count("gripper"), 0u) << object;
     EXPECT_GT(families.count("pinch") + families.count("wrap"), 0u) << object;
   }
-  if (object == "bar") EXPECT_GT(families.count("wrap"), 0u);
-  if (object == "glasses") EXPECT_GT(families.count("pinch"), 0u);
+  if (object == "bar") {
+    EXPECT_GT(families.count("wrap"), 0u);
+  }
+  if (object == "glasses") {
+    EXPECT_GT(families.count("pinch"), 0u);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Props, GeneratedForProps, ::testing::Values("glasses", "chess_box", "bar", "mug"));

@@ -302,8 +302,11 @@ TEST(ManipulationPlanner, CarryingAcrossTheBodyNeedsAHandChange) {
     if (e.kind == PlanEvent::Kind::kGrasp) (e.arm.arm == 0 ? right_held : left_held) = true;
   EXPECT_TRUE(left_held && right_held);
   // During every regrasp some hand holds the box.
-  for (const PlanSegment& s : plan.segments)
-    if (s.kind == SegmentKind::kRegrasp) EXPECT_FALSE(s.holds[0].holders.empty());
+  for (const PlanSegment& s : plan.segments) {
+    if (s.kind == SegmentKind::kRegrasp) {
+      EXPECT_FALSE(s.holds[0].holders.empty());
+    }
+  }
 }
 
 TEST(ManipulationPlanner, WithoutRegraspPointsTheCarryAcrossFails) {
