@@ -108,6 +108,15 @@ TEST(Scenario, GlassesOnHead) {
   for (planner::PlanWaypoint& w : broken.segments.back().path)
     w.world_from_object[0].translation().x() -= 0.005;
   EXPECT_FALSE(validator.validate(broken).ok());
+  // Same seed, same plan.json, byte for byte (its transits are RRT-Connect runs capped by
+  // iterations, not by the clock).
+  const PlannedShot again = planShot(kTasks / "glasses_on_head.yaml", 1, kTimeLimitS);
+  PlanJsonOptions options;
+  options.shot = planned.loaded.shot.name;
+  options.timing = planned.timing;
+  PlanJsonOptions options_again = options;
+  options_again.timing = again.timing;
+  EXPECT_EQ(planToJson(planned.plan, options), planToJson(again.plan, options_again));
 }
 
 // NOT YET SOLVED (disabled, see docs/manipulation.md "Status"): the shipped scene puts the
