@@ -10,7 +10,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "app/render_shot.hpp"
+#include "app/shot_motion.hpp"
 #include "app/synthetic_animation.hpp"
 #include "app/task_script.hpp"
 #include "tests/snapshot/golden.hpp"
@@ -50,6 +53,46 @@ TEST_P(ShotKeyFrames, MatchGoldens) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Shots, ShotKeyFrames, ::testing::Values("glasses_on_head", "chess_box"));
+
+// The paper's Fig. 1 as planned (plan -> time -> bind, app::buildShotMotion, seed 1, 12 frames/s):
+// the first frame, the middle of the regrasp (the second hand reaching for a temple while the
+// first holds the glasses in front of the face) and the last frame (the glasses worn, the arms
+// back at rest). chess_box does not plan yet (docs/manipulation.md "Status").
+// Tolerance: the harness default (8 pixels beyond 3 levels in the frame).
+TEST(PlannedShotKeyFrames, GlassesOnHeadMatchesGoldens) {
+  app::ShotMotionRequest request;
+  request.script = fs::path(INTENT_SOURCE_DIR) / "assets" / "tasks" / "glasses_on_head.yaml";
+  request.fps = 12;
+  const app::ShotMotion motion = app::buildShotMotion(request);
+  ASSERT_TRUE(motion.plan.status.ok()) << motion.plan.status.message;
+  int regrasp = -1;
+  for (size_t s = 0; s < motion.plan.segments.size() && regrasp < 0; ++s)
+    if (motion.plan.segments[s].kind == planner::SegmentKind::kRegrasp)
+      regrasp = static_cast<int>(s);
+  ASSERT_GE(regrasp, 0);
+  const planner::TimedSegment* timed = nullptr;
+  for (const planner::TimedSegment& t : motion.motion.segments)
+    if (t.segment == regrasp) timed = &t;
+  ASSERT_NE(timed, nullptr);
+  const int frames = motion.animation.frame_count;
+  const int mid = 1 + static_cast<int>(std::lround((timed->start_s + timed->duration_s / 2) * 12.0));
+  const fs::path out = fs::temp_directory_path() / "intent_planned_keyframes";
+  fs::remove_all(out);
+  for (const auto& [frame, label] : std::vector<std::pair<int, std::string>>{
+           {1, "start"}, {mid, "regrasp"}, {frames, "end"}}) {
+    app::RenderRequest render;
+    render.output_dir = out;
+    render.first_frame = render.last_frame = frame;
+    render.width = 640;
+    render.height = 360;
+    app::renderShot(motion.loaded.shot, motion.scene, motion.animation, render);
+    char file[64];
+    std::snprintf(file, sizeof file, "%s.%04d.png", motion.loaded.shot.name.c_str(), frame);
+    EXPECT_TRUE(matchesGolden(engine::readImage(out / file), "shots/glasses_on_head_planned_" + label))
+        << "frame " << frame;
+  }
+  fs::remove_all(out);
+}
 
 }  // namespace
 }  // namespace intent::snapshot
