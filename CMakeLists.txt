@@ -19,11 +19,13 @@ option(INTENT_TESTS "Build the tests" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter)
 if(INTENT_SANITIZE)
-  # -O1 and line tables only (-g1), as sanitizer builds usually are: the reports keep their file
-  # and line, and the build takes a quarter less than at -O2 -g (it follows the -O2 -g of the
-  # build type on the command line, so it wins).
+  # Line tables only (-g1; it follows the build type's -g on the command line, so it wins): the
+  # reports keep their file and line, the build and its links are lighter. Not -O1: there, Eigen
+  # templates that OMPL's library also instantiates are emitted in our executables and interpose
+  # OMPL's copies, whose frees then meet our allocations (ASan "bad-free" in
+  # ompl::base::ProjectionMatrix::ComputeRandom, seen in the planner conformance tests).
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
-                      -O1 -g1)
+                      -g1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 # LLVM's lld links the ~100 test executables several times faster than GNU ld (scripts/setup
