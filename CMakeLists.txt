@@ -20,12 +20,16 @@ option(INTENT_TESTS "Build the tests" ON)
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter)
 if(INTENT_SANITIZE)
   # Line tables only (-g1; it follows the build type's -g on the command line, so it wins): the
-  # reports keep their file and line, the build and its links are lighter. Not -O1: there, Eigen
-  # templates that OMPL's library also instantiates are emitted in our executables and interpose
-  # OMPL's copies, whose frees then meet our allocations (ASan "bad-free" in
-  # ompl::base::ProjectionMatrix::ComputeRandom, seen in the planner conformance tests).
+  # reports keep their file and line, the build and its links are lighter.
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
                       -g1)
+  # Under __SANITIZE_ADDRESS__ Eigen switches to its own aligned allocator, while Debian's
+  # libompl (built without ASan) uses malloc directly: an Eigen template instantiated in both
+  # (ColPivHouseholderQR<MatrixXd>, inside the grasp generator's completeOrthogonalDecomposition)
+  # then interposes OMPL's copy, and OMPL frees what ours allocated (ASan "bad-free" in
+  # ompl::base::ProjectionMatrix::ComputeRandom). ASan's malloc is 16-byte aligned like glibc's,
+  # so keep Eigen's choice the same as in the libraries we link.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 # LLVM's lld links the ~100 test executables several times faster than GNU ld (scripts/setup
