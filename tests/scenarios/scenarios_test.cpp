@@ -41,6 +41,17 @@ PlannedShot planAndValidate(const fs::path& script, std::uint64_t seed = 1) {
   return planned;
 }
 
+// Plans `script` again with seed 1: the plan.json must be the same, byte for byte.
+void expectSamePlanAgain(const PlannedShot& planned, const fs::path& script) {
+  const PlannedShot again = planShot(script, 1, kTimeLimitS);
+  PlanJsonOptions options;
+  options.shot = planned.loaded.shot.name;
+  options.timing = planned.timing;
+  PlanJsonOptions options_again = options;
+  options_again.timing = again.timing;
+  EXPECT_EQ(planToJson(planned.plan, options), planToJson(again.plan, options_again));
+}
+
 // The whole chain on the shipped assets: the human picks the glasses up and sets them down
 // elsewhere on the table; the independent validator accepts the plan and rejects it once broken.
 TEST(Scenario, PlaceGlassesOnTable) {
@@ -73,13 +84,7 @@ TEST(Scenario, PlaceGlassesOnTable) {
     EXPECT_FALSE(validator.validate(broken).ok());
   }
   // Same seed, same plan.json, byte for byte.
-  const PlannedShot again = planShot(kTasks / "place_glasses.yaml", 1, kTimeLimitS);
-  PlanJsonOptions options;
-  options.shot = planned.loaded.shot.name;
-  options.timing = planned.timing;
-  PlanJsonOptions options_again = options;
-  options_again.timing = again.timing;
-  EXPECT_EQ(planToJson(planned.plan, options), planToJson(again.plan, options_again));
+  expectSamePlanAgain(planned, kTasks / "place_glasses.yaml");
 }
 
 // The paper's Fig. 1: the glasses are taken from the table, change hands at least once (one
@@ -110,13 +115,7 @@ TEST(Scenario, GlassesOnHead) {
   EXPECT_FALSE(validator.validate(broken).ok());
   // Same seed, same plan.json, byte for byte (its transits are RRT-Connect runs capped by
   // iterations, not by the clock).
-  const PlannedShot again = planShot(kTasks / "glasses_on_head.yaml", 1, kTimeLimitS);
-  PlanJsonOptions options;
-  options.shot = planned.loaded.shot.name;
-  options.timing = planned.timing;
-  PlanJsonOptions options_again = options;
-  options_again.timing = again.timing;
-  EXPECT_EQ(planToJson(planned.plan, options), planToJson(again.plan, options_again));
+  expectSamePlanAgain(planned, kTasks / "glasses_on_head.yaml");
 }
 
 // NOT YET SOLVED (disabled, see docs/manipulation.md "Status"): the shipped scene puts the
