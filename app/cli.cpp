@@ -208,6 +208,9 @@ Shot compileAndReport(const fs::path& script, Console& console) {
   console.detail("intent: compiling " + script.string());
   Shot shot = compileTaskScript(script);
   describeShot(shot, console);
+  for (const auto& note : shot.notes)
+    console.error(note.where.file + ":" + std::to_string(note.where.line) + ":" +
+                  std::to_string(note.where.column) + ": note: " + note.message);
   return shot;
 }
 
@@ -392,6 +395,7 @@ ExitCode runRender(const std::vector<std::string>& all_args, Console& console) {
   } else {
     ShotMotion shot_motion = buildShotMotion(
         motion_request, [&](const std::string& stage) { console.detail("intent: " + stage); });
+    for (const std::string& line : terminalNotes(shot_motion.loaded)) console.error(line);
     if (!shot_motion.plan.status.ok()) {
       console.error(script.string() + ": error: no solution: " + shot_motion.plan.status.message);
       return exitCodeFor(shot_motion.plan.status.code);

@@ -146,6 +146,7 @@ ExitCode runExportCommand(const std::vector<std::string>& args, Console& console
   const ShotMotion shot_motion = buildShotMotion(
       motion_request, [&](const std::string& stage) { console.detail("intent: " + stage); });
   const Shot& shot = shot_motion.loaded.shot;
+  for (const std::string& line : terminalNotes(shot_motion.loaded)) console.error(line);
   if (!shot_motion.plan.status.ok()) {
     console.error(request.script.string() + ": error: no solution: " +
                   shot_motion.plan.status.message);

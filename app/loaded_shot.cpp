@@ -1,5 +1,6 @@
 #include "app/loaded_shot.hpp"
 
+#include "app/auto_grasps.hpp"
 #include "app/model_cache.hpp"
 
 #include <algorithm>
@@ -97,6 +98,15 @@ planner::TriangleMesh staticMesh(const engine::Model& model, const std::string& 
   return out;
 }
 
+std::vector<std::string> terminalNotes(const LoadedShot& loaded) {
+  std::vector<std::string> lines;
+  for (const ShotWarning& n : loaded.shot.notes)
+    lines.push_back(n.where.file + ":" + std::to_string(n.where.line) + ":" +
+                    std::to_string(n.where.column) + ": note: " + n.message);
+  lines.insert(lines.end(), loaded.notes.begin(), loaded.notes.end());
+  return lines;
+}
+
 LoadedShot loadShot(Shot shot) {
   LoadedShot loaded;
   // The compiler's cache: the models it measured are not read again.
@@ -147,6 +157,32 @@ LoadedShot loadShot(Shot shot) {
     }
     o.grasps = object.grasp_set;  // read and validated by the compiler
     loaded.objects.push_back(std::move(o));
+  }
+  // Generated grasp sets, for the objects a task acts on (the others are never grasped).
+  std::optional<std::vector<planner::GeneratorEffector>> effectors;
+  for (size_t i = 0; i < shot.objects.size(); ++i) {
+    const ObjectSpec& object = shot.objects[i];
+    const bool acted_on = std::any_of(shot.tasks.begin(), shot.tasks.end(),
+                                      [&](const TaskSpec& t) { return t.object == object.name; });
+    if (!object.grasps_auto || !acted_on) continue;
+    if (!effectors) effectors = shotEffectors(shot, cache);
+    LoadedObject& o = loaded.objects[i];
+    const AutoGraspSet set =
+        autoGraspSet(o.mesh, object.name, object.asset.filename().string(), object.scale,
+                     *effectors, graspCacheFolder(), object.grasps_where);
+    o.grasps = set.set;
+    o.grasps_from = set.source == AutoGraspSource::kCache ? "cache" : "generated";
+    o.grasps_cache_file = set.cache_file;
+    auto at = [&](const SourceLocation& w) {
+      return w.file + ":" + std::to_string(w.line) + ":" + std::to_string(w.column) + ": ";
+    };
+    for (const std::string& w : set.warnings)
+      loaded.notes.push_back(at(object.grasps_where) + "warning: " + w);
+    if (set.source == AutoGraspSource::kGenerated)
+      loaded.notes.push_back(at(object.grasps_where) + "note: generated " +
+                             std::to_string(set.set.grasps.size()) + " grasps for object '" +
+                             object.name + "' (kept/tried: " + set.summary + ")" +
+                             (set.cache_file.empty() ? "" : "; cached as " + set.cache_file.string()));
   }
   loaded.models_read = cache.count();
   loaded.shot = std::move(shot);

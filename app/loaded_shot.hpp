@@ -37,6 +37,10 @@ struct LoadedObject {
   planner::TriangleMesh mesh;  // object frame, name = object name
   Eigen::Isometry3d world_from_object = Eigen::Isometry3d::Identity();  // resolved: on its support
   planner::GraspSet grasps;  // the object's grasp set (docs/grasp-sets.md)
+  // `grasps: auto` (app/auto_grasps.hpp): "generated" or "cache" (read from the grasp cache);
+  // empty for a grasp file, or an auto object no task acts on (its set stays empty).
+  std::string grasps_from;
+  std::filesystem::path grasps_cache_file;  // the cache entry read or written; empty if none
 };
 
 // A URDF link's collision geometry as meshes in the link frame.
@@ -59,12 +63,21 @@ struct LoadedShot {
   std::vector<LoadedActor> actors;
   std::vector<LoadedObject> objects;
   int models_read = 0;  // model files read from disk (each distinct file once)
+  // Lines for the terminal ("FILE:LINE:COL: warning: ..."): problems with the grasp cache,
+  // and what was generated. The commands print them.
+  std::vector<std::string> notes;
 };
 
 // Loads every asset the shot names, each file once, before anything is written. Objects whose
 // support height the script left open are lifted so their lowest point rests on the
-// support's top. Throws InputError (located at the script entry) for unreadable assets.
+// support's top. Objects with `grasps: auto` that a task acts on get their generated set
+// (app/auto_grasps.hpp: from the grasp cache, else generated and cached). Throws InputError
+// (located at the script entry) for unreadable assets.
 LoadedShot loadShot(Shot shot);
+
+// What the commands print on the terminal after loading (always, like errors): the script's
+// notes (Shot::notes, "FILE:LINE:COL: note: ...") and the loader's (LoadedShot::notes).
+std::vector<std::string> terminalNotes(const LoadedShot& loaded);
 
 // The static (unskinned) meshes of `model`, posed at rest, as one triangle mesh in the model
 // frame, scaled by `scale`.

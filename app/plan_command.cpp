@@ -195,6 +195,7 @@ ExitCode runPlanCommand(const std::vector<std::string>& args, Console& console) 
       });
   progress.update(static_cast<int>(stages.size()));
   progress.finish();
+  for (const std::string& line : terminalNotes(planned.loaded)) console.error(line);
   const planner::ManipulationPlan& plan = planned.plan;
   const planner::PlanStats& stats = plan.stats;
   console.detail("intent: planning took " + seconds(stats.total_s) + " (object path " +

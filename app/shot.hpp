@@ -63,7 +63,13 @@ struct ActorSpec {
 struct ObjectSpec {
   std::string name;
   std::filesystem::path asset;
-  std::filesystem::path grasps;  // grasp-set YAML (docs/grasp-sets.md)
+  std::filesystem::path grasps;  // grasp-set YAML (docs/grasp-sets.md); empty when generated
+  // `grasps: auto`, or no `grasps` key (docs/task-scripts.md): the set is generated for the
+  // scene's hands and grippers when the shot is loaded (app/auto_grasps.hpp), if a task acts
+  // on the object. grasps_where: the `grasps` value, else the object's entry.
+  bool grasps_auto = false;
+  bool grasps_unstated = false;  // auto because the entry has no `grasps` key (a note says so)
+  SourceLocation grasps_where;
   // The grasp set read from `grasps` and validated against the scene's arms (empty when the
   // object has none): later stages use it and never re-read the file.
   planner::GraspSet grasp_set;
@@ -143,6 +149,9 @@ struct Shot {
   std::vector<SiteSpec> sites;
   std::vector<TaskSpec> tasks;        // run in order
   std::vector<ShotWarning> warnings;  // printed by `intent check -v`
+  // One-line notes every command that compiles the script prints (an object without `grasps`
+  // whose set is generated).
+  std::vector<ShotWarning> notes;
   // The script's `timing:` coefficients over docs/timing.md's defaults (fps and the objects'
   // widths are filled in by whoever times the plan: app::timingSettingsFor).
   planner::TimingSettings timing;

@@ -94,6 +94,7 @@ Shot Compiler::compile(std::string_view text_view) {
       fail(tasks, "'tasks' must be a list of task sentences");
     }
   }
+  noteGeneratedGrasps();
   return std::move(shot_);
 }
 

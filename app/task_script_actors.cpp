@@ -5,6 +5,7 @@
 #include <system_error>
 
 #include "app/did_you_mean.hpp"
+#include "app/grasps_command.hpp"
 #include "app/task_script_compiler.hpp"
 #include "app/yaml_document.hpp"
 
@@ -135,6 +136,35 @@ void Compiler::compileActor(const Entry& entry) {
     }
   }
   shot_.actors.push_back(std::move(actor));
+}
+
+std::string Compiler::autoGraspProblem() const {
+  std::vector<std::string> why;
+  for (const ActorSpec& actor : shot_.actors) {
+    if (!actor.urdf.empty()) {
+      if (!robotFingerJoints(robots_.at(actor.name)).empty()) return "";
+      why.push_back("robot '" + actor.name + "' has no gripper fingers (movable joints off the "
+                    "chain to link 'tool')");
+      continue;
+    }
+    const auto rig = rigs_.find(actor.name);
+    if (rig == rigs_.end()) {
+      why.push_back("actor '" + actor.name + "' has no rig file beside its model");
+      continue;
+    }
+    for (const std::string& side : actor.arms) {
+      try {
+        rigHandEffector(rig->second, side);
+        return "";
+      } catch (const InputError& e) {
+        why.push_back(e.what());
+      }
+    }
+  }
+  if (shot_.actors.empty()) return "the scene has no actors";
+  std::string text;
+  for (const auto& w : why) text += (text.empty() ? "" : "; ") + w;
+  return text;
 }
 
 GraspEffectorCatalogue Compiler::effectorCatalogue() const {

@@ -95,6 +95,11 @@ class Compiler : public ScriptReader {
   void compileActor(const Entry& entry);
   void compileRest(const Fields& f, const Entry& entry, ActorSpec& actor);
   GraspEffectorCatalogue effectorCatalogue() const;
+  // Why no grasp set can be generated for this scene's actors (no human with a rig file whose
+  // hands have finger bones, no robot with gripper fingers); empty when one can.
+  std::string autoGraspProblem() const;
+  // Notes for acted-on objects without a `grasps` key (their sets are generated).
+  void noteGeneratedGrasps();
 
   // --- timing (task_script_timing.cpp) ------------------------------------------------------
   // The `timing:` block: the human timing law's coefficients (docs/timing.md) into shot_.timing.

@@ -116,7 +116,26 @@ void Compiler::compileObject(const Entry& entry) {
   object.scale = readScale(f, what, "a grasp set must not be sheared").x();
   const auto facts = reportSize(what, object.asset, Eigen::Vector3d::Constant(object.scale),
                                 object.where, object.size_m, true, false);
-  if (f.has("grasps")) {
+  const YAML::Node grasps_node = f.has("grasps") ? f.get("grasps") : YAML::Node();
+  const std::string grasps_text =
+      grasps_node.IsDefined() && grasps_node.IsScalar() ? trim(grasps_node.Scalar()) : "";
+  std::string lower = grasps_text;
+  std::transform(lower.begin(), lower.end(), lower.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (lower == "auto" && grasps_text != "auto")
+    fail(grasps_node, "grasps of " + what + " is '" + grasps_text +
+                          "'; a generated set is 'grasps: auto' (lower case), a file is named "
+                          "with its extension (NAME.grasps.yaml)");
+  if (!f.has("grasps") || grasps_text == "auto") {
+    // Generated when the shot is loaded, for the scene's hands and grippers (app/auto_grasps).
+    object.grasps_auto = true;
+    object.grasps_unstated = !f.has("grasps");
+    object.grasps_where = f.has("grasps") ? locate(grasps_node) : object.where;
+    if (f.has("grasps"))
+      if (const std::string problem = autoGraspProblem(); !problem.empty())
+        fail(grasps_node, what + " has 'grasps: auto', but no grasp set can be generated here: " +
+                              problem + "; give it a grasp file ('grasps: NAME.grasps.yaml')");
+  } else {
     object.grasps = readGraspFile(f.get("grasps"), "grasps of " + what, object);
     // A set's poses are in the object frame of the scale it was made for (docs/grasp-sets.md).
     const double made_for = object.grasp_set.made_for_scale;

@@ -15,10 +15,29 @@ void Compiler::checkActedOn(const TaskSpec& task, const YAML::Node& node, size_t
   const NameInfo& object =
       lookUp(task.object, {NameKind::kObject}, "the object to act on", node, offset);
   const ObjectSpec& spec = shot_.objects.at(object.index);
-  if (spec.grasps.empty())
+  if (spec.grasps.empty() && !spec.grasps_auto)
     failAt(node, offset,
            "object '" + task.object + "' has no grasp set: give it 'grasps: FILE' (line " +
                std::to_string(spec.where.line) + ")");
+  if (spec.grasps_auto)
+    if (const std::string problem = autoGraspProblem(); !problem.empty())
+      failAt(node, offset,
+             "object '" + task.object + "' has no grasp file (line " +
+                 std::to_string(spec.where.line) + "), and none can be generated: " + problem +
+                 "; give it 'grasps: NAME.grasps.yaml'");
+}
+
+void Compiler::noteGeneratedGrasps() {
+  for (const ObjectSpec& object : shot_.objects) {
+    if (!object.grasps_unstated) continue;  // a file, or an explicit `grasps: auto`
+    const bool acted_on = std::any_of(shot_.tasks.begin(), shot_.tasks.end(),
+                                      [&](const TaskSpec& t) { return t.object == object.name; });
+    if (acted_on)
+      shot_.notes.push_back(
+          {object.where, "object '" + object.name +
+                             "' has no 'grasps': its grasp set is generated for this scene's "
+                             "hands and grippers, as 'grasps: auto' (cached: docs/grasp-sets.md)"});
+  }
 }
 
 namespace {

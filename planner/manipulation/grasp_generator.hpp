@@ -75,6 +75,11 @@ struct GeneratorEffector {
   GripperRoles gripper;  // kGripper: the tool frame (effector frame) approaches along its +Z
 };
 
+// The generator's version: raised whenever a change makes it generate different sets from
+// the same input, so that sets cached from an older generator (app/auto_grasps.hpp) are not
+// used again.
+inline constexpr int kGraspGeneratorVersion = 1;
+
 struct GraspGeneratorOptions {
   std::uint64_t seed = 1;            // surface sampling
   int max_grasps = 300;              // cap on the whole set (the paper's sets: 100-300)
