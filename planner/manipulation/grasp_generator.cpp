@@ -75,8 +75,10 @@ struct Site {
   // Round cross-section: axis and the part's length along it (0 = not round).
   Vector3d axis = Vector3d::Zero();
   double length = 0;
+  double axis_lo = 0, axis_hi = 0;  // the part's extent along the axis, from mid [m]
   bool flat = false;  // the faces at p and q are flat over a palm
   Vector3d tangent = Vector3d::Zero();  // a thin part's direction (0 = not elongated)
+  bool hollow = false;  // the chord crosses a cavity (a cup's body): p and q on the outside
 };
 
 // The distance from `from` (inside) along `dir` to the first surface: sphere tracing on the
@@ -91,6 +93,22 @@ double traceInside(const ContactObject& o, const Vector3d& from, const Vector3d&
     if (t > max_m) return -1;
   }
   return -1;
+}
+
+// The distance from `from` along `dir` to the object's last exit within max_m, through any
+// cavities on the way (a cup's wall, its inside, the far wall); -1 when the ray leaves no solid.
+double lastExit(const ContactObject& o, const Vector3d& from, const Vector3d& dir, double max_m) {
+  bool inside = o.winding(from) > 0.5;
+  double t = 0, last = -1;
+  for (int crossing = 0; crossing < 32 && t < max_m; ++crossing) {
+    const double d = traceInside(o, from + t * dir, dir, max_m - t);
+    if (d < 0) break;
+    t += d;
+    if (inside) last = t;
+    inside = !inside;
+    t += 1e-4;  // across the surface
+  }
+  return last;
 }
 
 // ---- Effector geometry derived from the roles ----
@@ -875,7 +893,7 @@ GeneratedGraspSet generateGraspSet(const TriangleMesh& mesh, const std::string& 
     // Round cross-section: chords through the middle perpendicular to n; the longest gives
     // the axis, the one across it must be close to the width.
     if (site.width <= kWrapMaxDiameter_m) {
-      double longest = 0, across = 0;
+      double longest = 0, across = 0, ahead = 0, behind = 0;
       Vector3d axis = Vector3d::Zero();
       std::vector<std::pair<double, Vector3d>> chords;
       for (int k = 0; k < 6; ++k) {
@@ -886,6 +904,8 @@ GeneratedGraspSet generateGraspSet(const TriangleMesh& mesh, const std::string& 
         if (f + g > longest) {
           longest = f + g;
           axis = v;
+          ahead = f;
+          behind = g;
         }
       }
       for (const auto& [len, v] : chords)
@@ -895,6 +915,8 @@ GeneratedGraspSet generateGraspSet(const TriangleMesh& mesh, const std::string& 
       if (site.width >= kWrapMinDiameter_m && across > 0.65 * site.width && across < 1.35 * site.width && longest > 1.5 * site.width) {
         site.axis = axis;
         site.length = longest;
+        site.axis_lo = -behind;
+        site.axis_hi = ahead;
       }
     }
     // Flat faces over a palm (a 3 cm ring on each face within 2 mm of its plane).
@@ -908,6 +930,62 @@ GeneratedGraspSet generateGraspSet(const TriangleMesh& mesh, const std::string& 
       site.flat = flat;
     }
     sites.push_back(site);
+    // The outer chord of a hollow part (a cup's body, a tube, a ring): along -n through the
+    // cavity to the last exit. Its wall chord above is too thin to wrap and pinches only the
+    // rim; the outside is wrapped, or gripped, as a solid of the outer chord's width.
+    const double outer = lastExit(object, p - 5e-5 * n, -n, diag + 0.01);
+    if (outer > site.width + 0.002 && outer <= 0.12) {
+      Site h = site;
+      h.hollow = true;
+      h.flat = false;
+      h.tangent = Vector3d::Zero();
+      h.axis = Vector3d::Zero();
+      h.length = 0;
+      h.width = outer + 5e-5;
+      h.q = p - h.width * n;
+      h.mid = 0.5 * (h.p + h.q);
+      const Vector3d hq = distanceGradient(object, h.q);
+      if (hq.norm() < 0.5) continue;
+      h.nq = hq.normalized();
+      if (-h.n.dot(h.nq) < std::cos(std::atan(options.friction))) continue;
+      // Round: among directions v perpendicular to n, the one whose cross chord (along
+      // n x v, through the middle, cavities included) is nearest the width is the axis; the
+      // part's extent along it is that of the vertices within the wrap's reach of the axis.
+      if (h.width >= kWrapMinDiameter_m && h.width <= kWrapMaxDiameter_m) {
+        double best = std::numeric_limits<double>::infinity();
+        Vector3d axis = Vector3d::Zero();
+        for (int k = 0; k < 6; ++k) {
+          const Vector3d v = around(n, n.unitOrthogonal(), k * 30 * kDeg);
+          const Vector3d cross = n.cross(v).normalized();
+          const double f = lastExit(object, h.mid, cross, diag),
+                       g = lastExit(object, h.mid, -cross, diag);
+          if (f < 0 || g < 0) continue;
+          if (std::abs(f + g - h.width) < std::abs(best - h.width)) {
+            best = f + g;
+            axis = v;
+          }
+        }
+        if (axis.norm() > 0 && std::abs(best - h.width) < 0.35 * h.width) {
+          const double reach = 0.5 * h.width + 0.01;
+          double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+          for (const Vector3d& vtx : mesh.vertices) {
+            const Vector3d r = vtx - h.mid;
+            const double along = r.dot(axis);
+            if ((r - along * axis).norm() > reach) continue;
+            lo = std::min(lo, along);
+            hi = std::max(hi, along);
+          }
+          // Long enough for three fingers round it (a phalanx is ~1.6 cm wide).
+          if (hi - lo >= 0.045) {
+            h.axis = axis;
+            h.length = hi - lo;
+            h.axis_lo = lo;
+            h.axis_hi = hi;
+          }
+        }
+      }
+      sites.push_back(h);
+    }
   }
   if (sites.empty()) {
     out.reason = "no chord through the object could be measured (is it a solid?)";
@@ -957,6 +1035,13 @@ GeneratedGraspSet generateGraspSet(const TriangleMesh& mesh, const std::string& 
         for (int k = 0; k < 6; ++k) {
           const Vector3d radial = around(axis, Vector3d::UnitZ(), k * 60 * kDeg);
           if (!clearAt(s.mid + radial * (R + 0.03), 0.02)) continue;
+          // The hand's span along the part kept on it: the axis point moved, where the part is
+          // short, so the palm's width lies within the part's extent (centred if it is shorter).
+          const double half = 0.5 * f.palm_width;
+          const double offset = s.axis_hi - s.axis_lo <= 2 * half
+                                    ? 0.5 * (s.axis_lo + s.axis_hi)
+                                    : std::clamp(0.0, s.axis_lo + half, s.axis_hi - half);
+          const Vector3d centre = s.mid + offset * axis;
           for (double th : {1.0, -1.0})
             wraps.push_back({"wrap", {[=, t = tools(h)] {
                                // The part under the proximal phalanges, else 1 cm nearer the
@@ -964,7 +1049,7 @@ GeneratedGraspSet generateGraspSet(const TriangleMesh& mesh, const std::string& 
                                // placement whose every pad touches.
                                std::optional<GraspEffector> made;
                                for (double shift : {0.0, 0.01, -0.01, 0.02}) {
-                                 made = makeWrap(t, s.mid, R, radial, th * axis, t.frame.along + shift);
+                                 made = makeWrap(t, centre, R, radial, th * axis, t.frame.along + shift);
                                  if (!made) continue;
                                  Grasp one;
                                  one.effectors = {*made};

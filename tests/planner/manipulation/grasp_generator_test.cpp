@@ -121,6 +121,71 @@ TEST(GraspGenerator, ParallelJawsCloseOnTheCubeFaces) {
   EXPECT_LE(generateGraspSet(cube, "cube", effectors, capped).set.grasps.size(), 5u);
 }
 
+// A cup: a closed solid of revolution, outer radius ro, inner radius ri, height h, bottom b
+// thick, open at the top (the cavity is outside the solid); 16 sides, outward triangles.
+TriangleMesh cupMesh(double ro, double ri, double h, double b) {
+  TriangleMesh m;
+  m.name = "cup";
+  const int n = 16;
+  auto ring = [&](double r, double z) {
+    const int base = static_cast<int>(m.vertices.size());
+    for (int i = 0; i < n; ++i)
+      m.vertices.push_back({r * std::cos(2 * M_PI * i / n), r * std::sin(2 * M_PI * i / n), z});
+    return base;
+  };
+  const int ob = ring(ro, 0), ot = ring(ro, h), it = ring(ri, h), ib = ring(ri, b);
+  const int bottom = static_cast<int>(m.vertices.size());
+  m.vertices.push_back({0, 0, 0});
+  const int floor = static_cast<int>(m.vertices.size());
+  m.vertices.push_back({0, 0, b});
+  for (int i = 0; i < n; ++i) {
+    const int j = (i + 1) % n;
+    auto quad = [&](int a0, int a1, int b1, int b0) {  // a0 a1 b1 b0 counter-clockwise
+      m.triangles.push_back({a0, a1, b1});
+      m.triangles.push_back({a0, b1, b0});
+    };
+    quad(ob + i, ob + j, ot + j, ot + i);  // outside, normal outwards
+    quad(ot + i, ot + j, it + j, it + i);  // the rim, normal up
+    quad(it + i, it + j, ib + j, ib + i);  // inside wall, normal towards the axis
+    m.triangles.push_back({floor, ib + i, ib + j});    // the inside floor, normal up
+    m.triangles.push_back({bottom, ob + j, ob + i});  // the bottom, normal down
+  }
+  return m;
+}
+
+// A hollow part is gripped round its outside: the chord through the cavity (outer diameter
+// 6 cm, wall 3 mm) is a gripper site, not only the wall. Some kept closure has its tool origin
+// on the cup's axis above its bottom (within 5 mm: the jaws close on both sides of the outer
+// wall, the closed form being jaw values of 4.5 - 3 = 1.5 cm each, within 1.5 mm: the 16-gon's
+// flats lie 0.6 mm inside the circle, plus the contact resolution); every kept closure is
+// re-checked here on bodies posed by this test.
+TEST(GraspGenerator, ParallelJawsGripAHollowCupRoundItsOutside) {
+  const TriangleMesh cup = cupMesh(0.03, 0.027, 0.08, 0.003);
+  ASSERT_EQ(graspableMeshProblem(cup), "");
+  const std::vector<GeneratorEffector> effectors = {parallelGripper()};
+  GraspGeneratorOptions options;
+  options.seed = 3;
+  options.budget_scale = 0.5;  // 55 candidates: a fast test
+  const GeneratedGraspSet set = generateGraspSet(cup, "cup", effectors, options);
+  std::string stats;
+  for (const auto& [k, v] : set.dropped) stats += " " + k + ": " + std::to_string(v);
+  ASSERT_FALSE(set.set.grasps.empty()) << set.reason << stats;
+  const ContactObject object(cup);
+  int round_outside = 0;
+  for (const Grasp& g : set.set.grasps) {
+    const auto bodies = poseByHand(effectors[0], g.effectors[0]);
+    const auto verdict = judgeGraspContacts(checkGraspContacts(object, bodies, {{1, 2}}), 0.001);
+    EXPECT_TRUE(verdict.ok) << "grasp " << g.id;
+    const Vector3d origin = g.effectors[0].object_from_effector.translation();
+    // On the axis, above the bottom plate (whose 3 mm chords are gripped there too).
+    if (origin.head<2>().norm() < 0.005 && origin.z() > 0.01) {
+      ++round_outside;
+      for (const auto& [k, v] : g.effectors[0].fingers) EXPECT_NEAR(v, 0.015, 0.0015) << k;
+    }
+  }
+  EXPECT_GE(round_outside, 1) << stats;
+}
+
 TEST(GraspGenerator, BadInputGivesAnEmptySetWithTheReason) {
   const std::vector<GeneratorEffector> effectors = {parallelGripper()};
   const GeneratedGraspSet empty = generateGraspSet(TriangleMesh{}, "nothing", effectors);
