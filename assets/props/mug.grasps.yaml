@@ -3,7 +3,7 @@ object: mug
 asset: mug.glb
 frame: object frame, Z up, X forward, origin at the bottom centre of the bounding box, metres
 poses: object_from_effector; left_hand/right_hand = that hand bone's frame (../human/human.rig.yaml), gripper = link 'tool' of ../robots/arm6/arm6.urdf
-rule: "handle pinches (5 points x 2 approaches) and body wraps (7 directions away from the handle), per hand (mirrored); gripper from above (4 rolls) and from the side (7)"
+rule: "handle pinches (5 points x 2 approaches) and body wraps (7 directions away from the handle, at 6 or 5.5 cm, the hand 3 mm above the table), per hand (mirrored); gripper from above (4 rolls) and from the side (7)"
 counts: {total: 27, one_arm: 27, two_arm: 0, three_arm: 0}
 grasps:
   - id: 0
@@ -38,55 +38,55 @@ grasps:
     family: body_wrap
     effectors:
       - effector: left_hand
-        position: [-0.135, 0.053798, 0.05]
+        position: [-0.135, 0.053786, 0.06]
         orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
         posture: wrap_82mm
-        fingers: {thumbMetacarpal: 0.2007, thumbProximal: 0, thumbDistal: 1.3963, indexProximal: 0.0525, indexSpread: 0, indexIntermediate: 0.6625, indexDistal: 0.375, middleProximal: 0.1075, middleSpread: 0, middleIntermediate: 0.6425, middleDistal: 0.4625, ringProximal: 0.05, ringSpread: 0, ringIntermediate: 0.4394, ringDistal: 0.6025, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.0575, littleDistal: 0.5188}
+        fingers: {thumbMetacarpal: 0.5232, thumbProximal: 0.005, thumbDistal: 1.3963, indexProximal: 0.0513, indexSpread: 0, indexIntermediate: 0.665, indexDistal: 0.375, middleProximal: 0.1075, middleSpread: 0, middleIntermediate: 0.6425, middleDistal: 0.095, ringProximal: 0.05, ringSpread: 0, ringIntermediate: 0.4388, ringDistal: 0.605, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.0575, littleDistal: 0.5188}
   - id: 4
     class: one_arm
     family: body_wrap
     effectors:
       - effector: left_hand
-        position: [-0.131109, -0.039454, 0.05]
+        position: [-0.131107, -0.039457, 0.06]
         orientation_wxyz: [0.653281482, -0.27059805, -0.653281482, -0.27059805]
         posture: wrap_82mm
-        fingers: {thumbMetacarpal: -0.1143, thumbProximal: 0.475, thumbDistal: 1.3963, indexProximal: 0.0988, indexSpread: 0, indexIntermediate: 0.91, indexDistal: 0.19, middleProximal: 0.17, middleSpread: 0, middleIntermediate: 0.8625, middleDistal: 0.27, ringProximal: 0.0887, ringSpread: 0, ringIntermediate: 0.705, ringDistal: 0.395, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.2787, littleDistal: 0.485}
+        fingers: {thumbMetacarpal: 0.2757, thumbProximal: 0.815, thumbDistal: 1.3963, indexProximal: 0.0988, indexSpread: 0, indexIntermediate: 0.91, indexDistal: 0.19, middleProximal: 0.17, middleSpread: 0, middleIntermediate: 0.8625, middleDistal: 0.27, ringProximal: 0.0887, ringSpread: 0, ringIntermediate: 0.705, ringDistal: 0.395, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.2775, littleDistal: 0.4875}
   - id: 5
     class: one_arm
     family: body_wrap
     effectors:
       - effector: left_hand
-        position: [-0.069203, -0.11, 0.05]
+        position: [-0.069203, -0.11, 0.06]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
         posture: wrap_82mm
-        fingers: {thumbMetacarpal: -0.1143, thumbProximal: 0.475, thumbDistal: 1.3963, indexProximal: 0.0988, indexSpread: 0, indexIntermediate: 0.91, indexDistal: 0.19, middleProximal: 0.17, middleSpread: 0, middleIntermediate: 0.8625, middleDistal: 0.27, ringProximal: 0.0887, ringSpread: 0, ringIntermediate: 0.705, ringDistal: 0.395, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.2787, littleDistal: 0.485}
+        fingers: {thumbMetacarpal: 0.2757, thumbProximal: 0.815, thumbDistal: 1.3963, indexProximal: 0.0988, indexSpread: 0, indexIntermediate: 0.91, indexDistal: 0.19, middleProximal: 0.17, middleSpread: 0, middleIntermediate: 0.8625, middleDistal: 0.27, ringProximal: 0.0887, ringSpread: 0, ringIntermediate: 0.705, ringDistal: 0.395, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.2787, littleDistal: 0.485}
   - id: 6
     class: one_arm
     family: body_wrap
     effectors:
       - effector: left_hand
-        position: [0.024457, -0.116107, 0.05]
+        position: [0.024457, -0.116107, 0.06]
         orientation_wxyz: [0.653281482, 0.27059805, -0.653281482, 0.27059805]
         posture: wrap_82mm
-        fingers: {thumbMetacarpal: -0.1143, thumbProximal: 0.475, thumbDistal: 1.3963, indexProximal: 0.0988, indexSpread: 0, indexIntermediate: 0.91, indexDistal: 0.19, middleProximal: 0.17, middleSpread: 0, middleIntermediate: 0.8625, middleDistal: 0.27, ringProximal: 0.0887, ringSpread: 0, ringIntermediate: 0.705, ringDistal: 0.395, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.2775, littleDistal: 0.4875}
+        fingers: {thumbMetacarpal: 0.2757, thumbProximal: 0.815, thumbDistal: 1.3963, indexProximal: 0.0988, indexSpread: 0, indexIntermediate: 0.91, indexDistal: 0.19, middleProximal: 0.17, middleSpread: 0, middleIntermediate: 0.8625, middleDistal: 0.27, ringProximal: 0.0887, ringSpread: 0, ringIntermediate: 0.705, ringDistal: 0.395, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.2775, littleDistal: 0.4875}
   - id: 7
     class: one_arm
     family: body_wrap
     effectors:
       - effector: left_hand
-        position: [0.095, -0.054203, 0.05]
+        position: [0.095, -0.054203, 0.06]
         orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
         posture: wrap_82mm
-        fingers: {thumbMetacarpal: -0.1143, thumbProximal: 0.475, thumbDistal: 1.3963, indexProximal: 0.0988, indexSpread: 0, indexIntermediate: 0.91, indexDistal: 0.19, middleProximal: 0.17, middleSpread: 0, middleIntermediate: 0.8625, middleDistal: 0.27, ringProximal: 0.0887, ringSpread: 0, ringIntermediate: 0.705, ringDistal: 0.395, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.2787, littleDistal: 0.485}
+        fingers: {thumbMetacarpal: 0.2757, thumbProximal: 0.815, thumbDistal: 1.3963, indexProximal: 0.0988, indexSpread: 0, indexIntermediate: 0.91, indexDistal: 0.19, middleProximal: 0.17, middleSpread: 0, middleIntermediate: 0.8625, middleDistal: 0.27, ringProximal: 0.0887, ringSpread: 0, ringIntermediate: 0.705, ringDistal: 0.395, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.2787, littleDistal: 0.485}
   - id: 8
     class: one_arm
     family: body_wrap
     effectors:
       - effector: left_hand
-        position: [0.104351, 0.022071, 0.05]
+        position: [0.104297, 0.022125, 0.06]
         orientation_wxyz: [0.27059805, 0.653281482, -0.27059805, 0.653281482]
         posture: wrap_82mm
-        fingers: {thumbMetacarpal: -0.0068, thumbProximal: 0.39, thumbDistal: 0.55, indexProximal: 0.6275, indexSpread: 0, indexIntermediate: 0.195, indexDistal: 0.6994, middleProximal: 0.6588, middleSpread: 0, middleIntermediate: 0.1994, middleDistal: 0.735, ringProximal: 0.5738, ringSpread: 0, ringIntermediate: 0.135, ringDistal: 0.725, littleProximal: 0.4575, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.41}
+        fingers: {thumbMetacarpal: 0.2882, thumbProximal: 0.6381, thumbDistal: 0, indexProximal: 0.6263, indexSpread: 0, indexIntermediate: 0.195, indexDistal: 0.705, middleProximal: 0.6575, middleSpread: 0, middleIntermediate: 0.205, middleDistal: 0.73, ringProximal: 0.5725, ringSpread: 0, ringIntermediate: 0.135, ringDistal: 0.7275, littleProximal: 0.4563, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.4125}
   - id: 9
     class: one_arm
     family: handle_pinch
@@ -119,55 +119,55 @@ grasps:
     family: body_wrap
     effectors:
       - effector: right_hand
-        position: [-0.135, -0.053798, 0.05]
+        position: [-0.135, -0.053786, 0.06]
         orientation_wxyz: [0.5, 0.5, -0.5, 0.5]
         posture: wrap_82mm
-        fingers: {thumbMetacarpal: 0.2007, thumbProximal: 0, thumbDistal: 1.3963, indexProximal: 0.0525, indexSpread: 0, indexIntermediate: 0.6625, indexDistal: 0.375, middleProximal: 0.1075, middleSpread: 0, middleIntermediate: 0.6425, middleDistal: 0.4625, ringProximal: 0.05, ringSpread: 0, ringIntermediate: 0.4394, ringDistal: 0.6025, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.0575, littleDistal: 0.5188}
+        fingers: {thumbMetacarpal: 0.5232, thumbProximal: 0.005, thumbDistal: 1.3963, indexProximal: 0.0513, indexSpread: 0, indexIntermediate: 0.665, indexDistal: 0.375, middleProximal: 0.1075, middleSpread: 0, middleIntermediate: 0.6425, middleDistal: 0.095, ringProximal: 0.05, ringSpread: 0, ringIntermediate: 0.4388, ringDistal: 0.605, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.0575, littleDistal: 0.5188}
   - id: 13
     class: one_arm
     family: body_wrap
     effectors:
       - effector: right_hand
-        position: [-0.131109, 0.039454, 0.05]
+        position: [-0.131107, 0.039457, 0.06]
         orientation_wxyz: [0.653281482, 0.27059805, -0.653281482, 0.27059805]
         posture: wrap_82mm
-        fingers: {thumbMetacarpal: -0.1143, thumbProximal: 0.475, thumbDistal: 1.3963, indexProximal: 0.0988, indexSpread: 0, indexIntermediate: 0.91, indexDistal: 0.19, middleProximal: 0.17, middleSpread: 0, middleIntermediate: 0.8625, middleDistal: 0.27, ringProximal: 0.0887, ringSpread: 0, ringIntermediate: 0.705, ringDistal: 0.395, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.2787, littleDistal: 0.485}
+        fingers: {thumbMetacarpal: 0.2757, thumbProximal: 0.815, thumbDistal: 1.3963, indexProximal: 0.0988, indexSpread: 0, indexIntermediate: 0.91, indexDistal: 0.19, middleProximal: 0.17, middleSpread: 0, middleIntermediate: 0.8625, middleDistal: 0.27, ringProximal: 0.0887, ringSpread: 0, ringIntermediate: 0.705, ringDistal: 0.395, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.2775, littleDistal: 0.4875}
   - id: 14
     class: one_arm
     family: body_wrap
     effectors:
       - effector: right_hand
-        position: [-0.069203, 0.11, 0.05]
+        position: [-0.069203, 0.11, 0.06]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
         posture: wrap_82mm
-        fingers: {thumbMetacarpal: -0.1143, thumbProximal: 0.475, thumbDistal: 1.3963, indexProximal: 0.0988, indexSpread: 0, indexIntermediate: 0.91, indexDistal: 0.19, middleProximal: 0.17, middleSpread: 0, middleIntermediate: 0.8625, middleDistal: 0.27, ringProximal: 0.0887, ringSpread: 0, ringIntermediate: 0.705, ringDistal: 0.395, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.2787, littleDistal: 0.485}
+        fingers: {thumbMetacarpal: 0.2757, thumbProximal: 0.815, thumbDistal: 1.3963, indexProximal: 0.0988, indexSpread: 0, indexIntermediate: 0.91, indexDistal: 0.19, middleProximal: 0.17, middleSpread: 0, middleIntermediate: 0.8625, middleDistal: 0.27, ringProximal: 0.0887, ringSpread: 0, ringIntermediate: 0.705, ringDistal: 0.395, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.2787, littleDistal: 0.485}
   - id: 15
     class: one_arm
     family: body_wrap
     effectors:
       - effector: right_hand
-        position: [0.024457, 0.116107, 0.05]
+        position: [0.024457, 0.116107, 0.06]
         orientation_wxyz: [0.653281482, -0.27059805, -0.653281482, -0.27059805]
         posture: wrap_82mm
-        fingers: {thumbMetacarpal: -0.1143, thumbProximal: 0.475, thumbDistal: 1.3963, indexProximal: 0.0988, indexSpread: 0, indexIntermediate: 0.91, indexDistal: 0.19, middleProximal: 0.17, middleSpread: 0, middleIntermediate: 0.8625, middleDistal: 0.27, ringProximal: 0.0887, ringSpread: 0, ringIntermediate: 0.705, ringDistal: 0.395, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.2775, littleDistal: 0.4875}
+        fingers: {thumbMetacarpal: 0.2757, thumbProximal: 0.815, thumbDistal: 1.3963, indexProximal: 0.0988, indexSpread: 0, indexIntermediate: 0.91, indexDistal: 0.19, middleProximal: 0.17, middleSpread: 0, middleIntermediate: 0.8625, middleDistal: 0.27, ringProximal: 0.0887, ringSpread: 0, ringIntermediate: 0.705, ringDistal: 0.395, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.2775, littleDistal: 0.4875}
   - id: 16
     class: one_arm
     family: body_wrap
     effectors:
       - effector: right_hand
-        position: [0.095, 0.054203, 0.05]
+        position: [0.095, 0.054203, 0.06]
         orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
         posture: wrap_82mm
-        fingers: {thumbMetacarpal: -0.1143, thumbProximal: 0.475, thumbDistal: 1.3963, indexProximal: 0.0988, indexSpread: 0, indexIntermediate: 0.91, indexDistal: 0.19, middleProximal: 0.17, middleSpread: 0, middleIntermediate: 0.8625, middleDistal: 0.27, ringProximal: 0.0887, ringSpread: 0, ringIntermediate: 0.705, ringDistal: 0.395, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.2787, littleDistal: 0.485}
+        fingers: {thumbMetacarpal: 0.2757, thumbProximal: 0.815, thumbDistal: 1.3963, indexProximal: 0.0988, indexSpread: 0, indexIntermediate: 0.91, indexDistal: 0.19, middleProximal: 0.17, middleSpread: 0, middleIntermediate: 0.8625, middleDistal: 0.27, ringProximal: 0.0887, ringSpread: 0, ringIntermediate: 0.705, ringDistal: 0.395, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.2787, littleDistal: 0.485}
   - id: 17
     class: one_arm
     family: body_wrap
     effectors:
       - effector: right_hand
-        position: [0.104351, -0.022071, 0.05]
+        position: [0.104297, -0.022125, 0.06]
         orientation_wxyz: [0.27059805, -0.653281482, -0.27059805, -0.653281482]
         posture: wrap_82mm
-        fingers: {thumbMetacarpal: -0.0068, thumbProximal: 0.39, thumbDistal: 0.55, indexProximal: 0.6275, indexSpread: 0, indexIntermediate: 0.195, indexDistal: 0.6994, middleProximal: 0.6588, middleSpread: 0, middleIntermediate: 0.1994, middleDistal: 0.735, ringProximal: 0.5738, ringSpread: 0, ringIntermediate: 0.135, ringDistal: 0.725, littleProximal: 0.4575, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.41}
+        fingers: {thumbMetacarpal: 0.2882, thumbProximal: 0.6381, thumbDistal: 0, indexProximal: 0.6263, indexSpread: 0, indexIntermediate: 0.195, indexDistal: 0.705, middleProximal: 0.6575, middleSpread: 0, middleIntermediate: 0.205, middleDistal: 0.73, ringProximal: 0.5725, ringSpread: 0, ringIntermediate: 0.135, ringDistal: 0.7275, littleProximal: 0.4563, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.4125}
   - id: 18
     class: one_arm
     family: gripper_top

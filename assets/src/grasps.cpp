@@ -147,6 +147,31 @@ bool pushOn(const Tools& t, EffectorGrasp& g, const Vector3d& dir) {
   return true;
 }
 
+// The lowest point of the given links' capsules (object frame z).
+double lowestPoint(const planner::EffectorModel& model, const EffectorGrasp& g,
+                   const std::vector<int>& links) {
+  const auto poses = planner::poseEffector(model, g.fingers, g.object_from_effector);
+  double z = 1e9;
+  for (int l : links)
+    for (const planner::Capsule& c : model.links[static_cast<std::size_t>(l)].capsules)
+      z = std::min({z, (poses[static_cast<std::size_t>(l)] * c.a).z() - c.radius_m,
+                    (poses[static_cast<std::size_t>(l)] * c.b).z() - c.radius_m});
+  return z;
+}
+
+// Clearance a grasp keeps above the plane z = 0, the surface an object standing on its bottom
+// rests on: a finger grazing the table is a contact the planner's collision check (its own 1 mm
+// rule) rejects, so such a grasp could never take the object from where it stands.
+constexpr double kClear_m = 0.003;
+
+// True when every link of the hand lies `margin` above the plane z = 0.
+bool allAbove(const Tools& t, const EffectorGrasp& g, double margin) {
+  const auto& model = modelOf(t, g.effector);
+  std::vector<int> all(model.links.size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+  return lowestPoint(model, g, all) >= margin;
+}
+
 // Closes the given DOFs in order, each from its current value towards `target` until a link it
 // moves touches.
 void closeDofs(const Tools& t, EffectorGrasp& g, const std::vector<std::string>& keys,
@@ -485,7 +510,8 @@ std::vector<Grasp> barGrasps(const Tools& t) {
 }
 
 // Mug: handle pinches (5 points on the handle arc x 2 approaches) and body wraps (7 directions
-// away from the handle), per hand; the gripper from above (4 rolls) and from the side (7).
+// away from the handle, on the upper half of the body, the hand clear of the table), per hand;
+// the gripper from above (4 rolls) and from the side (7).
 std::vector<Grasp> mugGrasps(const Tools& t) {
   const HandPosture pinch = namedPostures(t.sk).at("pinch");
   const Vector3d axis_base(kMugAxisX, 0, 0);
@@ -503,12 +529,19 @@ std::vector<Grasp> mugGrasps(const Tools& t) {
     const double a = 45.0 * k * kDeg;
     const Vector3d radial(std::cos(a), std::sin(a), 0);
     std::optional<EffectorGrasp> made;
-    for (double along : {0.06, 0.07, 0.05, 0.08, 0.04}) {
-      made = wrapCylinder(t, Side::kLeft, axis_base + Vector3d(0, 0, 0.05), kMugRadius, radial,
-                          Vector3d::UnitZ(), along, "wrap_82mm");
-      if (made && holds(t, {"body_wrap", {*made}}) && holds(t, {"body_wrap", {mirrored(*made)}}))
-        break;
-      made.reset();
+    // The wrap sits high enough on the body that the little finger, the lowest of the hand,
+    // stays kClear_m above the table the mug stands on: tried at 6 cm (the upper half of the
+    // body), then 5.5 cm.
+    for (double height : {0.06, 0.055}) {
+      for (double along : {0.06, 0.07, 0.05, 0.08, 0.04}) {
+        made = wrapCylinder(t, Side::kLeft, axis_base + Vector3d(0, 0, height), kMugRadius,
+                            radial, Vector3d::UnitZ(), along, "wrap_82mm");
+        if (made && allAbove(t, *made, kClear_m) && holds(t, {"body_wrap", {*made}}) &&
+            holds(t, {"body_wrap", {mirrored(*made)}}))
+          break;
+        made.reset();
+      }
+      if (made) break;
     }
     addBothHands(t, both, "body_wrap", made);
   }
@@ -606,7 +639,8 @@ std::string generateGraspSets(const std::string& dir, std::string& report) {
        "6 directions"},
       {"mug",
        "handle pinches (5 points x 2 approaches) and body wraps (7 directions away from the "
-       "handle), per hand (mirrored); gripper from above (4 rolls) and from the side (7)"},
+       "handle, at 6 or 5.5 cm, the hand 3 mm above the table), per hand (mirrored); gripper "
+       "from above (4 rolls) and from the side (7)"},
   };
   for (const auto& [object, rule] : rules) {
     std::map<std::string, int> rejected;

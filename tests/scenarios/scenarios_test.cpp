@@ -144,10 +144,71 @@ TEST(Scenario, DISABLED_GiveMugToRobot) {
   EXPECT_GE(countKind(planned.plan, planner::SegmentKind::kHandOver), 1);
 }
 
-// NOT YET SOLVED (disabled, see docs/manipulation.md "Status"): the shipped scene puts the
-// object out of the seated human's reach (no feasible start grasp).
-TEST(Scenario, DISABLED_TwoObjectsInSequence) {
-  planAndValidate(kTasks / "two_objects.yaml");
+int objectIndex(const planner::ManipulationPlan& plan, const std::string& name) {
+  for (size_t o = 0; o < plan.objects.size(); ++o)
+    if (plan.objects[o] == name) return static_cast<int>(o);
+  return -1;
+}
+
+// Two tasks in order, the world carried over: the mug is moved aside and set down on the table
+// (task 0), then the glasses go on the head (task 1, with its regrasp) while the mug stands
+// where task 0 left it, an obstacle. The validator checks both end states (the mug at the
+// placed point and yaw, on the table's top, to 1 mm; the glasses on the head site).
+TEST(Scenario, TwoObjectsInSequence) {
+  const PlannedShot planned = planAndValidate(kTasks / "two_objects.yaml");
+  ASSERT_TRUE(planned.plan.status.ok());
+  const int mug = objectIndex(planned.plan, "mug"), glasses = objectIndex(planned.plan, "glasses");
+  ASSERT_GE(mug, 0);
+  ASSERT_GE(glasses, 0);
+  // Each task moves its own object; the other one rests throughout (the mug on the table while
+  // the glasses travel, the glasses on the table while the mug does).
+  int mug_transfer = -1;
+  bool glasses_transfer = false;
+  for (size_t s = 0; s < planned.plan.segments.size(); ++s) {
+    const planner::PlanSegment& seg = planned.plan.segments[s];
+    for (const planner::ObjectHold& h : seg.holds) {
+      const int other = seg.task == 0 ? glasses : mug;
+      if (h.object == other) {
+        EXPECT_TRUE(h.holders.empty()) << "segment " << s;
+        EXPECT_EQ(h.support, "table") << "segment " << s;
+      }
+    }
+    if (seg.kind != planner::SegmentKind::kTransfer) continue;
+    if (seg.task == 0 && mug_transfer < 0 && seg.path.size() > 2)
+      mug_transfer = static_cast<int>(s);
+    glasses_transfer = glasses_transfer || seg.task == 1;
+  }
+  ASSERT_GE(mug_transfer, 0);
+  EXPECT_TRUE(glasses_transfer);
+  // The glasses change hands at least once (as in glasses_on_head) and end resting on the head.
+  EXPECT_GE(planned.plan.stats.regrasps, 1);
+  const planner::PlanSegment& last = planned.plan.segments.back();
+  for (const planner::ObjectHold& h : last.holds) {
+    EXPECT_TRUE(h.holders.empty());
+    EXPECT_EQ(h.support, h.object == glasses ? "head" : "table");
+  }
+  // The validator rejects the plan once broken: a waypoint of the mug's transfer moved 10 cm
+  // down (into the table), or the mug let go for that whole transfer (it then floats).
+  const validation::PlanValidator validator(planned.problem);
+  {
+    planner::ManipulationPlan broken = planned.plan;
+    auto& path = broken.segments[static_cast<size_t>(mug_transfer)].path;
+    path[path.size() / 2].world_from_object[static_cast<size_t>(mug)].translation().z() -= 0.1;
+    EXPECT_FALSE(validator.validate(broken).ok());
+  }
+  {
+    planner::ManipulationPlan broken = planned.plan;
+    for (planner::ObjectHold& h : broken.segments[static_cast<size_t>(mug_transfer)].holds)
+      if (h.object == mug) {
+        h.holders.clear();
+        h.grasp_ids.clear();
+        h.grasp_id = -1;
+        h.support = "table";
+      }
+    EXPECT_FALSE(validator.validate(broken).ok());
+  }
+  // Same seed, same plan.json, byte for byte.
+  expectSamePlanAgain(planned, kTasks / "two_objects.yaml");
 }
 
 void expectFailsInTime(const fs::path& script) {
