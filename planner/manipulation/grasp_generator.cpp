@@ -1009,7 +1009,7 @@ GeneratedGraspSet generateGraspSet(const TriangleMesh& mesh, const std::string& 
     return static_cast<std::size_t>(std::max(1.0, std::round(n * options.budget_scale)));
   };
   const std::size_t kPinchBudget = budget(110), kWrapBudget = budget(40),
-                    kGripperBudget = budget(110), kPalmBudget = budget(24),
+                    kGripperBudget = budget(110), kPalmBudget = budget(96),
                     kComboBudget = budget(60);
   std::vector<std::vector<Candidate>> per_family;
   for (const auto* h : out.heavy ? std::vector<const GeneratorEffector*>{} : hands) {
