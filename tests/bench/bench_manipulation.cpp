@@ -9,11 +9,11 @@
 // Usage: bench_manipulation [SEEDS] [TIME_LIMIT_S] [SCENARIO...] (defaults 20, 30, all).
 //
 // How cost grows (issue 10): bench_manipulation --scaling [SEEDS] [TIME_LIMIT_S] plans
-// glasses_on_head with grasp sets of 50, 100, 200 grasps and the whole shipped set (212; every
-// k-th grasp of the file, both hands kept), and with object lattices of 50, 100 and 200
-// positions along the longest side of the lattice box (the start and goal positions +- the
-// workspace margin, measured on the default plan), one JSON line per (size, seed) and a summary
-// line per size.
+// glasses_on_head with grasp sets of 50, 100 and 200 grasps (those smaller than the shipped
+// set) and the whole shipped set (every k-th grasp of the file, both hands kept), and with
+// object lattices of 50, 100 and 200 positions along the longest side of the lattice box (the
+// start and goal positions +- the workspace margin, measured on the default plan); one JSON
+// line per (size, seed) and a summary line per size.
 
 #include <algorithm>
 #include <cmath>
@@ -92,7 +92,9 @@ int scaling(int seeds, double time_limit_s) {
     int grid;  // positions along the box's longest side; 0: the default cell
   };
   std::vector<Case> cases;
-  for (int g : {50, 100, 200, all}) cases.push_back({std::min(g, all), 0});
+  for (int g : {50, 100, 200})
+    if (g < all) cases.push_back({g, 0});
+  cases.push_back({all, 0});
   for (int n : {50, 100, 200}) cases.push_back({all, n});
   for (const Case& c : cases) {
     planner::ManipulationProblem problem = shipped;
