@@ -3,8 +3,8 @@ object: bar
 asset: bar.glb
 frame: object frame, Z up, X forward, origin at the bottom centre of the bounding box, metres
 poses: object_from_effector; left_hand/right_hand = that hand bone's frame (../human/human.rig.yaml), gripper = link 'tool' of ../robots/arm6/arm6.urdf
-rule: "power grasps at the red end, the centre and the blue end (2 stations each) x 6 directions round the bar x thumb towards +X/-X, per hand; gripper at the same stations x 6 directions"
-counts: {total: 108, one_arm: 108, two_arm: 0, three_arm: 0}
+rule: "power grasps at the red end, the centre and the blue end (2 stations each) x 6 directions round the bar x thumb towards +X/-X, per hand; pinches from above, the hand 3 mm above the table (2 stations per grip, 5 at the centre x 3 pinch axes 100-110 deg from the vertical x either way along the bar), per hand (mirrored); gripper at the power grasps' stations x 6 directions"
+counts: {total: 216, one_arm: 216, two_arm: 0, three_arm: 0}
 grasps:
   - id: 0
     class: one_arm
@@ -656,51 +656,1023 @@ grasps:
         fingers: {thumbMetacarpal: 1.309, thumbProximal: 0.5663, thumbDistal: 0.2375, indexProximal: 0.0175, indexSpread: 0, indexIntermediate: 1.7575, indexDistal: 0.115, middleProximal: 0.1175, middleSpread: 0, middleIntermediate: 1.7275, middleDistal: 0.23, ringProximal: 0.0225, ringSpread: 0, ringIntermediate: 1.485, ringDistal: 0.525, littleProximal: 0, littleSpread: 0, littleIntermediate: 0.515, littleDistal: 1.205}
   - id: 72
     class: one_arm
-    family: gripper_red_end
+    family: pinch_red_end
     effectors:
-      - effector: gripper
-        position: [0.34, 0, 0.015]
-        orientation_wxyz: [0.5, 0.5, 0.5, -0.5]
-        posture: closed_0.01rad
-        fingers: {finger1_joint: 0.31, finger2_joint: -0.1603, finger3_joint: -0.1137}
+      - effector: left_hand
+        position: [0.342416, -0.053085, 0.168202]
+        orientation_wxyz: [0.888837816, -0.283571383, 0.303341018, -0.193749411]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.465, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 73
     class: one_arm
-    family: gripper_red_end
+    family: pinch_red_end
     effectors:
-      - effector: gripper
-        position: [0.34, 0, 0.015]
-        orientation_wxyz: [0.27059805, 0.653281482, 0.653281482, -0.27059805]
-        posture: closed_0.01rad
-        fingers: {finger1_joint: 0.31, finger2_joint: -0.1603, finger3_joint: -0.1137}
+      - effector: left_hand
+        position: [0.342416, -0.041099, 0.175314]
+        orientation_wxyz: [0.87562263, -0.322072047, 0.294601074, -0.206796554]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5656, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.0125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 74
     class: one_arm
-    family: gripper_red_end
+    family: pinch_red_end
     effectors:
-      - effector: gripper
-        position: [0.34, 0, 0.015]
-        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
-        posture: closed_0.01rad
-        fingers: {finger1_joint: 0.31, finger2_joint: -0.1603, finger3_joint: -0.1137}
+      - effector: left_hand
+        position: [0.342416, -0.064667, 0.16306]
+        orientation_wxyz: [0.90036105, -0.244530925, 0.311503535, -0.180333455]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.4, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.2225, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 75
     class: one_arm
-    family: gripper_red_end
+    family: pinch_red_end
     effectors:
-      - effector: gripper
-        position: [0.34, 0, 0.015]
-        orientation_wxyz: [0.27059805, -0.653281482, -0.653281482, -0.27059805]
-        posture: closed_0.01rad
-        fingers: {finger1_joint: 0.31, finger2_joint: -0.1603, finger3_joint: -0.1137}
+      - effector: left_hand
+        position: [0.337584, 0.053085, 0.168202]
+        orientation_wxyz: [0.193749411, -0.303341018, -0.283571383, 0.888837816]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5288, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 76
     class: one_arm
-    family: gripper_red_end
+    family: pinch_red_end
     effectors:
-      - effector: gripper
-        position: [0.34, 0, 0.015]
-        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
-        posture: closed_0.01rad
-        fingers: {finger1_joint: 0.31, finger2_joint: -0.1603, finger3_joint: -0.1137}
+      - effector: left_hand
+        position: [0.337584, 0.041099, 0.175314]
+        orientation_wxyz: [0.206796554, -0.294601074, -0.322072047, 0.87562263]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.6513, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.0125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
   - id: 77
     class: one_arm
+    family: pinch_red_end
+    effectors:
+      - effector: left_hand
+        position: [0.337584, 0.064667, 0.16306]
+        orientation_wxyz: [0.180333455, -0.311503535, -0.244530925, 0.90036105]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.4588, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.2225, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 78
+    class: one_arm
+    family: pinch_red_end
+    effectors:
+      - effector: left_hand
+        position: [0.382416, -0.053085, 0.168202]
+        orientation_wxyz: [0.888837816, -0.283571383, 0.303341018, -0.193749411]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5638, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 79
+    class: one_arm
+    family: pinch_red_end
+    effectors:
+      - effector: left_hand
+        position: [0.382416, -0.041099, 0.175314]
+        orientation_wxyz: [0.87562263, -0.322072047, 0.294601074, -0.206796554]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.6613, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.0125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 80
+    class: one_arm
+    family: pinch_red_end
+    effectors:
+      - effector: left_hand
+        position: [0.382416, -0.064667, 0.16306]
+        orientation_wxyz: [0.90036105, -0.244530925, 0.311503535, -0.180333455]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5063, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.2225, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 81
+    class: one_arm
+    family: pinch_red_end
+    effectors:
+      - effector: left_hand
+        position: [0.377584, 0.053085, 0.168202]
+        orientation_wxyz: [0.193749411, -0.303341018, -0.283571383, 0.888837816]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.465, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 82
+    class: one_arm
+    family: pinch_red_end
+    effectors:
+      - effector: left_hand
+        position: [0.377584, 0.041099, 0.175314]
+        orientation_wxyz: [0.206796554, -0.294601074, -0.322072047, 0.87562263]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5656, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.0125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 83
+    class: one_arm
+    family: pinch_red_end
+    effectors:
+      - effector: left_hand
+        position: [0.377584, 0.064667, 0.16306]
+        orientation_wxyz: [0.180333455, -0.311503535, -0.244530925, 0.90036105]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.4, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.2225, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 84
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: left_hand
+        position: [-0.057584, -0.053085, 0.168202]
+        orientation_wxyz: [0.888837816, -0.283571383, 0.303341018, -0.193749411]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5288, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.2187, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 85
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: left_hand
+        position: [-0.057584, -0.041099, 0.172314]
+        orientation_wxyz: [0.87562263, -0.322072047, 0.294601074, -0.206796554]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 86
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: left_hand
+        position: [-0.057584, -0.064667, 0.16306]
+        orientation_wxyz: [0.90036105, -0.244530925, 0.311503535, -0.180333455]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.4588, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.3125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 87
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: left_hand
+        position: [-0.062416, 0.053085, 0.168202]
+        orientation_wxyz: [0.193749411, -0.303341018, -0.283571383, 0.888837816]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5288, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.2187, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 88
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: left_hand
+        position: [-0.062416, 0.041099, 0.172314]
+        orientation_wxyz: [0.206796554, -0.294601074, -0.322072047, 0.87562263]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 89
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: left_hand
+        position: [-0.062416, 0.064667, 0.16306]
+        orientation_wxyz: [0.180333455, -0.311503535, -0.244530925, 0.90036105]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.4588, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.3125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 90
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: left_hand
+        position: [-0.027584, -0.053085, 0.168202]
+        orientation_wxyz: [0.888837816, -0.283571383, 0.303341018, -0.193749411]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5288, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.2187, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 91
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: left_hand
+        position: [-0.027584, -0.041099, 0.172314]
+        orientation_wxyz: [0.87562263, -0.322072047, 0.294601074, -0.206796554]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 92
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: left_hand
+        position: [-0.027584, -0.064667, 0.16306]
+        orientation_wxyz: [0.90036105, -0.244530925, 0.311503535, -0.180333455]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.4588, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.3125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 93
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: left_hand
+        position: [-0.032416, 0.053085, 0.168202]
+        orientation_wxyz: [0.193749411, -0.303341018, -0.283571383, 0.888837816]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5288, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.2187, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 94
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: left_hand
+        position: [-0.032416, 0.041099, 0.172314]
+        orientation_wxyz: [0.206796554, -0.294601074, -0.322072047, 0.87562263]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 95
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: left_hand
+        position: [-0.032416, 0.064667, 0.16306]
+        orientation_wxyz: [0.180333455, -0.311503535, -0.244530925, 0.90036105]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.4588, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.3125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 96
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: left_hand
+        position: [0.002416, -0.053085, 0.168202]
+        orientation_wxyz: [0.888837816, -0.283571383, 0.303341018, -0.193749411]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5288, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.2187, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 97
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: left_hand
+        position: [0.002416, -0.041099, 0.172314]
+        orientation_wxyz: [0.87562263, -0.322072047, 0.294601074, -0.206796554]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 98
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: left_hand
+        position: [0.002416, -0.064667, 0.16306]
+        orientation_wxyz: [0.90036105, -0.244530925, 0.311503535, -0.180333455]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.4588, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.3125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 99
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: left_hand
+        position: [-0.002416, 0.053085, 0.168202]
+        orientation_wxyz: [0.193749411, -0.303341018, -0.283571383, 0.888837816]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5288, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.2187, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 100
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: left_hand
+        position: [-0.002416, 0.041099, 0.172314]
+        orientation_wxyz: [0.206796554, -0.294601074, -0.322072047, 0.87562263]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 101
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: left_hand
+        position: [-0.002416, 0.064667, 0.16306]
+        orientation_wxyz: [0.180333455, -0.311503535, -0.244530925, 0.90036105]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.4588, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.3125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 102
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: left_hand
+        position: [0.032416, -0.053085, 0.168202]
+        orientation_wxyz: [0.888837816, -0.283571383, 0.303341018, -0.193749411]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5288, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.2187, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 103
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: left_hand
+        position: [0.032416, -0.041099, 0.172314]
+        orientation_wxyz: [0.87562263, -0.322072047, 0.294601074, -0.206796554]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 104
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: left_hand
+        position: [0.032416, -0.064667, 0.16306]
+        orientation_wxyz: [0.90036105, -0.244530925, 0.311503535, -0.180333455]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.4588, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.3125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 105
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: left_hand
+        position: [0.027584, 0.053085, 0.168202]
+        orientation_wxyz: [0.193749411, -0.303341018, -0.283571383, 0.888837816]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5288, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.2187, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 106
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: left_hand
+        position: [0.027584, 0.041099, 0.172314]
+        orientation_wxyz: [0.206796554, -0.294601074, -0.322072047, 0.87562263]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 107
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: left_hand
+        position: [0.027584, 0.064667, 0.16306]
+        orientation_wxyz: [0.180333455, -0.311503535, -0.244530925, 0.90036105]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.4588, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.3125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 108
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: left_hand
+        position: [0.062416, -0.053085, 0.168202]
+        orientation_wxyz: [0.888837816, -0.283571383, 0.303341018, -0.193749411]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5288, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.2187, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 109
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: left_hand
+        position: [0.062416, -0.041099, 0.172314]
+        orientation_wxyz: [0.87562263, -0.322072047, 0.294601074, -0.206796554]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 110
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: left_hand
+        position: [0.062416, -0.064667, 0.16306]
+        orientation_wxyz: [0.90036105, -0.244530925, 0.311503535, -0.180333455]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.4588, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.3125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 111
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: left_hand
+        position: [0.057584, 0.053085, 0.168202]
+        orientation_wxyz: [0.193749411, -0.303341018, -0.283571383, 0.888837816]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5288, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.2187, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 112
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: left_hand
+        position: [0.057584, 0.041099, 0.172314]
+        orientation_wxyz: [0.206796554, -0.294601074, -0.322072047, 0.87562263]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 113
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: left_hand
+        position: [0.057584, 0.064667, 0.16306]
+        orientation_wxyz: [0.180333455, -0.311503535, -0.244530925, 0.90036105]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.4588, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.3125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 114
+    class: one_arm
+    family: pinch_blue_end
+    effectors:
+      - effector: left_hand
+        position: [-0.377584, -0.053085, 0.168202]
+        orientation_wxyz: [0.888837816, -0.283571383, 0.303341018, -0.193749411]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.465, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 115
+    class: one_arm
+    family: pinch_blue_end
+    effectors:
+      - effector: left_hand
+        position: [-0.377584, -0.041099, 0.175314]
+        orientation_wxyz: [0.87562263, -0.322072047, 0.294601074, -0.206796554]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5656, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.0125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 116
+    class: one_arm
+    family: pinch_blue_end
+    effectors:
+      - effector: left_hand
+        position: [-0.377584, -0.064667, 0.16306]
+        orientation_wxyz: [0.90036105, -0.244530925, 0.311503535, -0.180333455]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.4, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.2225, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 117
+    class: one_arm
+    family: pinch_blue_end
+    effectors:
+      - effector: left_hand
+        position: [-0.382416, 0.053085, 0.168202]
+        orientation_wxyz: [0.193749411, -0.303341018, -0.283571383, 0.888837816]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5638, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 118
+    class: one_arm
+    family: pinch_blue_end
+    effectors:
+      - effector: left_hand
+        position: [-0.382416, 0.041099, 0.175314]
+        orientation_wxyz: [0.206796554, -0.294601074, -0.322072047, 0.87562263]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.6613, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.0125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 119
+    class: one_arm
+    family: pinch_blue_end
+    effectors:
+      - effector: left_hand
+        position: [-0.382416, 0.064667, 0.16306]
+        orientation_wxyz: [0.180333455, -0.311503535, -0.244530925, 0.90036105]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5063, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.2225, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 120
+    class: one_arm
+    family: pinch_blue_end
+    effectors:
+      - effector: left_hand
+        position: [-0.337584, -0.053085, 0.168202]
+        orientation_wxyz: [0.888837816, -0.283571383, 0.303341018, -0.193749411]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5288, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 121
+    class: one_arm
+    family: pinch_blue_end
+    effectors:
+      - effector: left_hand
+        position: [-0.337584, -0.041099, 0.175314]
+        orientation_wxyz: [0.87562263, -0.322072047, 0.294601074, -0.206796554]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.6513, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.0125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 122
+    class: one_arm
+    family: pinch_blue_end
+    effectors:
+      - effector: left_hand
+        position: [-0.337584, -0.064667, 0.16306]
+        orientation_wxyz: [0.90036105, -0.244530925, 0.311503535, -0.180333455]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.4588, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.2225, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 123
+    class: one_arm
+    family: pinch_blue_end
+    effectors:
+      - effector: left_hand
+        position: [-0.342416, 0.053085, 0.168202]
+        orientation_wxyz: [0.193749411, -0.303341018, -0.283571383, 0.888837816]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.465, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 124
+    class: one_arm
+    family: pinch_blue_end
+    effectors:
+      - effector: left_hand
+        position: [-0.342416, 0.041099, 0.175314]
+        orientation_wxyz: [0.206796554, -0.294601074, -0.322072047, 0.87562263]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5656, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.0125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 125
+    class: one_arm
+    family: pinch_blue_end
+    effectors:
+      - effector: left_hand
+        position: [-0.342416, 0.064667, 0.16306]
+        orientation_wxyz: [0.180333455, -0.311503535, -0.244530925, 0.90036105]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.4, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.2225, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 126
+    class: one_arm
+    family: pinch_red_end
+    effectors:
+      - effector: right_hand
+        position: [0.342416, 0.053085, 0.168202]
+        orientation_wxyz: [0.888837816, 0.283571383, 0.303341018, 0.193749411]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.465, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 127
+    class: one_arm
+    family: pinch_red_end
+    effectors:
+      - effector: right_hand
+        position: [0.342416, 0.041099, 0.175314]
+        orientation_wxyz: [0.87562263, 0.322072047, 0.294601074, 0.206796554]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5656, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.0125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 128
+    class: one_arm
+    family: pinch_red_end
+    effectors:
+      - effector: right_hand
+        position: [0.342416, 0.064667, 0.16306]
+        orientation_wxyz: [0.90036105, 0.244530925, 0.311503535, 0.180333455]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.4, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.2225, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 129
+    class: one_arm
+    family: pinch_red_end
+    effectors:
+      - effector: right_hand
+        position: [0.337584, -0.053085, 0.168202]
+        orientation_wxyz: [0.193749411, 0.303341018, -0.283571383, -0.888837816]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5288, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 130
+    class: one_arm
+    family: pinch_red_end
+    effectors:
+      - effector: right_hand
+        position: [0.337584, -0.041099, 0.175314]
+        orientation_wxyz: [0.206796554, 0.294601074, -0.322072047, -0.87562263]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.6513, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.0125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 131
+    class: one_arm
+    family: pinch_red_end
+    effectors:
+      - effector: right_hand
+        position: [0.337584, -0.064667, 0.16306]
+        orientation_wxyz: [0.180333455, 0.311503535, -0.244530925, -0.90036105]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.4588, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.2225, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 132
+    class: one_arm
+    family: pinch_red_end
+    effectors:
+      - effector: right_hand
+        position: [0.382416, 0.053085, 0.168202]
+        orientation_wxyz: [0.888837816, 0.283571383, 0.303341018, 0.193749411]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5638, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 133
+    class: one_arm
+    family: pinch_red_end
+    effectors:
+      - effector: right_hand
+        position: [0.382416, 0.041099, 0.175314]
+        orientation_wxyz: [0.87562263, 0.322072047, 0.294601074, 0.206796554]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.6613, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.0125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 134
+    class: one_arm
+    family: pinch_red_end
+    effectors:
+      - effector: right_hand
+        position: [0.382416, 0.064667, 0.16306]
+        orientation_wxyz: [0.90036105, 0.244530925, 0.311503535, 0.180333455]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5063, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.2225, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 135
+    class: one_arm
+    family: pinch_red_end
+    effectors:
+      - effector: right_hand
+        position: [0.377584, -0.053085, 0.168202]
+        orientation_wxyz: [0.193749411, 0.303341018, -0.283571383, -0.888837816]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.465, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 136
+    class: one_arm
+    family: pinch_red_end
+    effectors:
+      - effector: right_hand
+        position: [0.377584, -0.041099, 0.175314]
+        orientation_wxyz: [0.206796554, 0.294601074, -0.322072047, -0.87562263]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5656, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.0125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 137
+    class: one_arm
+    family: pinch_red_end
+    effectors:
+      - effector: right_hand
+        position: [0.377584, -0.064667, 0.16306]
+        orientation_wxyz: [0.180333455, 0.311503535, -0.244530925, -0.90036105]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.4, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.2225, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 138
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: right_hand
+        position: [-0.057584, 0.053085, 0.168202]
+        orientation_wxyz: [0.888837816, 0.283571383, 0.303341018, 0.193749411]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5288, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.2187, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 139
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: right_hand
+        position: [-0.057584, 0.041099, 0.172314]
+        orientation_wxyz: [0.87562263, 0.322072047, 0.294601074, 0.206796554]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 140
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: right_hand
+        position: [-0.057584, 0.064667, 0.16306]
+        orientation_wxyz: [0.90036105, 0.244530925, 0.311503535, 0.180333455]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.4588, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.3125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 141
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: right_hand
+        position: [-0.062416, -0.053085, 0.168202]
+        orientation_wxyz: [0.193749411, 0.303341018, -0.283571383, -0.888837816]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5288, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.2187, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 142
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: right_hand
+        position: [-0.062416, -0.041099, 0.172314]
+        orientation_wxyz: [0.206796554, 0.294601074, -0.322072047, -0.87562263]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 143
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: right_hand
+        position: [-0.062416, -0.064667, 0.16306]
+        orientation_wxyz: [0.180333455, 0.311503535, -0.244530925, -0.90036105]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.4588, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.3125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 144
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: right_hand
+        position: [-0.027584, 0.053085, 0.168202]
+        orientation_wxyz: [0.888837816, 0.283571383, 0.303341018, 0.193749411]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5288, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.2187, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 145
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: right_hand
+        position: [-0.027584, 0.041099, 0.172314]
+        orientation_wxyz: [0.87562263, 0.322072047, 0.294601074, 0.206796554]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 146
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: right_hand
+        position: [-0.027584, 0.064667, 0.16306]
+        orientation_wxyz: [0.90036105, 0.244530925, 0.311503535, 0.180333455]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.4588, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.3125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 147
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: right_hand
+        position: [-0.032416, -0.053085, 0.168202]
+        orientation_wxyz: [0.193749411, 0.303341018, -0.283571383, -0.888837816]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5288, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.2187, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 148
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: right_hand
+        position: [-0.032416, -0.041099, 0.172314]
+        orientation_wxyz: [0.206796554, 0.294601074, -0.322072047, -0.87562263]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 149
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: right_hand
+        position: [-0.032416, -0.064667, 0.16306]
+        orientation_wxyz: [0.180333455, 0.311503535, -0.244530925, -0.90036105]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.4588, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.3125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 150
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: right_hand
+        position: [0.002416, 0.053085, 0.168202]
+        orientation_wxyz: [0.888837816, 0.283571383, 0.303341018, 0.193749411]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5288, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.2187, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 151
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: right_hand
+        position: [0.002416, 0.041099, 0.172314]
+        orientation_wxyz: [0.87562263, 0.322072047, 0.294601074, 0.206796554]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 152
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: right_hand
+        position: [0.002416, 0.064667, 0.16306]
+        orientation_wxyz: [0.90036105, 0.244530925, 0.311503535, 0.180333455]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.4588, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.3125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 153
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: right_hand
+        position: [-0.002416, -0.053085, 0.168202]
+        orientation_wxyz: [0.193749411, 0.303341018, -0.283571383, -0.888837816]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5288, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.2187, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 154
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: right_hand
+        position: [-0.002416, -0.041099, 0.172314]
+        orientation_wxyz: [0.206796554, 0.294601074, -0.322072047, -0.87562263]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 155
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: right_hand
+        position: [-0.002416, -0.064667, 0.16306]
+        orientation_wxyz: [0.180333455, 0.311503535, -0.244530925, -0.90036105]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.4588, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.3125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 156
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: right_hand
+        position: [0.032416, 0.053085, 0.168202]
+        orientation_wxyz: [0.888837816, 0.283571383, 0.303341018, 0.193749411]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5288, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.2187, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 157
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: right_hand
+        position: [0.032416, 0.041099, 0.172314]
+        orientation_wxyz: [0.87562263, 0.322072047, 0.294601074, 0.206796554]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 158
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: right_hand
+        position: [0.032416, 0.064667, 0.16306]
+        orientation_wxyz: [0.90036105, 0.244530925, 0.311503535, 0.180333455]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.4588, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.3125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 159
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: right_hand
+        position: [0.027584, -0.053085, 0.168202]
+        orientation_wxyz: [0.193749411, 0.303341018, -0.283571383, -0.888837816]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5288, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.2187, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 160
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: right_hand
+        position: [0.027584, -0.041099, 0.172314]
+        orientation_wxyz: [0.206796554, 0.294601074, -0.322072047, -0.87562263]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 161
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: right_hand
+        position: [0.027584, -0.064667, 0.16306]
+        orientation_wxyz: [0.180333455, 0.311503535, -0.244530925, -0.90036105]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.4588, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.3125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 162
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: right_hand
+        position: [0.062416, 0.053085, 0.168202]
+        orientation_wxyz: [0.888837816, 0.283571383, 0.303341018, 0.193749411]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5288, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.2187, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 163
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: right_hand
+        position: [0.062416, 0.041099, 0.172314]
+        orientation_wxyz: [0.87562263, 0.322072047, 0.294601074, 0.206796554]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 164
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: right_hand
+        position: [0.062416, 0.064667, 0.16306]
+        orientation_wxyz: [0.90036105, 0.244530925, 0.311503535, 0.180333455]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.4588, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.3125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 165
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: right_hand
+        position: [0.057584, -0.053085, 0.168202]
+        orientation_wxyz: [0.193749411, 0.303341018, -0.283571383, -0.888837816]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5288, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.2187, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 166
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: right_hand
+        position: [0.057584, -0.041099, 0.172314]
+        orientation_wxyz: [0.206796554, 0.294601074, -0.322072047, -0.87562263]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5963, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 167
+    class: one_arm
+    family: pinch_centre
+    effectors:
+      - effector: right_hand
+        position: [0.057584, -0.064667, 0.16306]
+        orientation_wxyz: [0.180333455, 0.311503535, -0.244530925, -0.90036105]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.4588, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.3125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 168
+    class: one_arm
+    family: pinch_blue_end
+    effectors:
+      - effector: right_hand
+        position: [-0.377584, 0.053085, 0.168202]
+        orientation_wxyz: [0.888837816, 0.283571383, 0.303341018, 0.193749411]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.465, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 169
+    class: one_arm
+    family: pinch_blue_end
+    effectors:
+      - effector: right_hand
+        position: [-0.377584, 0.041099, 0.175314]
+        orientation_wxyz: [0.87562263, 0.322072047, 0.294601074, 0.206796554]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5656, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.0125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 170
+    class: one_arm
+    family: pinch_blue_end
+    effectors:
+      - effector: right_hand
+        position: [-0.377584, 0.064667, 0.16306]
+        orientation_wxyz: [0.90036105, 0.244530925, 0.311503535, 0.180333455]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.4, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.2225, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 171
+    class: one_arm
+    family: pinch_blue_end
+    effectors:
+      - effector: right_hand
+        position: [-0.382416, -0.053085, 0.168202]
+        orientation_wxyz: [0.193749411, 0.303341018, -0.283571383, -0.888837816]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5638, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 172
+    class: one_arm
+    family: pinch_blue_end
+    effectors:
+      - effector: right_hand
+        position: [-0.382416, -0.041099, 0.175314]
+        orientation_wxyz: [0.206796554, 0.294601074, -0.322072047, -0.87562263]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.6613, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.0125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 173
+    class: one_arm
+    family: pinch_blue_end
+    effectors:
+      - effector: right_hand
+        position: [-0.382416, -0.064667, 0.16306]
+        orientation_wxyz: [0.180333455, 0.311503535, -0.244530925, -0.90036105]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5063, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.2225, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 174
+    class: one_arm
+    family: pinch_blue_end
+    effectors:
+      - effector: right_hand
+        position: [-0.337584, 0.053085, 0.168202]
+        orientation_wxyz: [0.888837816, 0.283571383, 0.303341018, 0.193749411]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5288, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 175
+    class: one_arm
+    family: pinch_blue_end
+    effectors:
+      - effector: right_hand
+        position: [-0.337584, 0.041099, 0.175314]
+        orientation_wxyz: [0.87562263, 0.322072047, 0.294601074, 0.206796554]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.6513, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.0125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 176
+    class: one_arm
+    family: pinch_blue_end
+    effectors:
+      - effector: right_hand
+        position: [-0.337584, 0.064667, 0.16306]
+        orientation_wxyz: [0.90036105, 0.244530925, 0.311503535, 0.180333455]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.4588, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.2225, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 177
+    class: one_arm
+    family: pinch_blue_end
+    effectors:
+      - effector: right_hand
+        position: [-0.342416, -0.053085, 0.168202]
+        orientation_wxyz: [0.193749411, 0.303341018, -0.283571383, -0.888837816]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.465, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 178
+    class: one_arm
+    family: pinch_blue_end
+    effectors:
+      - effector: right_hand
+        position: [-0.342416, -0.041099, 0.175314]
+        orientation_wxyz: [0.206796554, 0.294601074, -0.322072047, -0.87562263]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.5656, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.0125, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 179
+    class: one_arm
+    family: pinch_blue_end
+    effectors:
+      - effector: right_hand
+        position: [-0.342416, -0.064667, 0.16306]
+        orientation_wxyz: [0.180333455, 0.311503535, -0.244530925, -0.90036105]
+        posture: pinch
+        fingers: {thumbMetacarpal: 0.4885, thumbProximal: -0.1745, thumbDistal: 0.4, indexProximal: 0.6, indexSpread: 0, indexIntermediate: 0.35, indexDistal: 0.2225, middleProximal: 0.95, middleSpread: 0, middleIntermediate: 1.2, middleDistal: 0.7, ringProximal: 1.05, ringSpread: 0, ringIntermediate: 1.25, ringDistal: 0.7, littleProximal: 1.15, littleSpread: 0, littleIntermediate: 1.25, littleDistal: 0.7}
+  - id: 180
+    class: one_arm
+    family: gripper_red_end
+    effectors:
+      - effector: gripper
+        position: [0.34, 0, 0.015]
+        orientation_wxyz: [0.5, 0.5, 0.5, -0.5]
+        posture: closed_0.01rad
+        fingers: {finger1_joint: 0.31, finger2_joint: -0.1603, finger3_joint: -0.1137}
+  - id: 181
+    class: one_arm
+    family: gripper_red_end
+    effectors:
+      - effector: gripper
+        position: [0.34, 0, 0.015]
+        orientation_wxyz: [0.27059805, 0.653281482, 0.653281482, -0.27059805]
+        posture: closed_0.01rad
+        fingers: {finger1_joint: 0.31, finger2_joint: -0.1603, finger3_joint: -0.1137}
+  - id: 182
+    class: one_arm
+    family: gripper_red_end
+    effectors:
+      - effector: gripper
+        position: [0.34, 0, 0.015]
+        orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
+        posture: closed_0.01rad
+        fingers: {finger1_joint: 0.31, finger2_joint: -0.1603, finger3_joint: -0.1137}
+  - id: 183
+    class: one_arm
+    family: gripper_red_end
+    effectors:
+      - effector: gripper
+        position: [0.34, 0, 0.015]
+        orientation_wxyz: [0.27059805, -0.653281482, -0.653281482, -0.27059805]
+        posture: closed_0.01rad
+        fingers: {finger1_joint: 0.31, finger2_joint: -0.1603, finger3_joint: -0.1137}
+  - id: 184
+    class: one_arm
+    family: gripper_red_end
+    effectors:
+      - effector: gripper
+        position: [0.34, 0, 0.015]
+        orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
+        posture: closed_0.01rad
+        fingers: {finger1_joint: 0.31, finger2_joint: -0.1603, finger3_joint: -0.1137}
+  - id: 185
+    class: one_arm
     family: gripper_red_end
     effectors:
       - effector: gripper
@@ -708,7 +1680,7 @@ grasps:
         orientation_wxyz: [0.707106781, 0, 0, -0.707106781]
         posture: closed_0.01rad
         fingers: {finger1_joint: 0.31, finger2_joint: -0.1603, finger3_joint: -0.1137}
-  - id: 78
+  - id: 186
     class: one_arm
     family: gripper_red_end
     effectors:
@@ -717,7 +1689,7 @@ grasps:
         orientation_wxyz: [0.5, 0.5, 0.5, -0.5]
         posture: closed_0.11rad
         fingers: {finger1_joint: 0.31, finger2_joint: 0.1763, finger3_joint: -0.1603}
-  - id: 79
+  - id: 187
     class: one_arm
     family: gripper_red_end
     effectors:
@@ -726,7 +1698,7 @@ grasps:
         orientation_wxyz: [0.27059805, 0.653281482, 0.653281482, -0.27059805]
         posture: closed_0.11rad
         fingers: {finger1_joint: 0.31, finger2_joint: 0.1763, finger3_joint: -0.1603}
-  - id: 80
+  - id: 188
     class: one_arm
     family: gripper_red_end
     effectors:
@@ -735,7 +1707,7 @@ grasps:
         orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
         posture: closed_0.11rad
         fingers: {finger1_joint: 0.31, finger2_joint: 0.1763, finger3_joint: -0.1603}
-  - id: 81
+  - id: 189
     class: one_arm
     family: gripper_red_end
     effectors:
@@ -744,7 +1716,7 @@ grasps:
         orientation_wxyz: [0.27059805, -0.653281482, -0.653281482, -0.27059805]
         posture: closed_0.11rad
         fingers: {finger1_joint: 0.31, finger2_joint: 0.1763, finger3_joint: -0.1603}
-  - id: 82
+  - id: 190
     class: one_arm
     family: gripper_red_end
     effectors:
@@ -753,7 +1725,7 @@ grasps:
         orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
         posture: closed_0.11rad
         fingers: {finger1_joint: 0.31, finger2_joint: 0.1763, finger3_joint: -0.1603}
-  - id: 83
+  - id: 191
     class: one_arm
     family: gripper_red_end
     effectors:
@@ -762,7 +1734,7 @@ grasps:
         orientation_wxyz: [0.707106781, 0, 0, -0.707106781]
         posture: closed_0.11rad
         fingers: {finger1_joint: 0.31, finger2_joint: 0.1763, finger3_joint: -0.1603}
-  - id: 84
+  - id: 192
     class: one_arm
     family: gripper_centre
     effectors:
@@ -771,7 +1743,7 @@ grasps:
         orientation_wxyz: [0.5, 0.5, 0.5, -0.5]
         posture: closed_0.03rad
         fingers: {finger1_joint: 0.3306, finger2_joint: -0.1137, finger3_joint: -0.1137}
-  - id: 85
+  - id: 193
     class: one_arm
     family: gripper_centre
     effectors:
@@ -780,7 +1752,7 @@ grasps:
         orientation_wxyz: [0.27059805, 0.653281482, 0.653281482, -0.27059805]
         posture: closed_0.03rad
         fingers: {finger1_joint: 0.3306, finger2_joint: -0.1137, finger3_joint: -0.1137}
-  - id: 86
+  - id: 194
     class: one_arm
     family: gripper_centre
     effectors:
@@ -789,7 +1761,7 @@ grasps:
         orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
         posture: closed_0.03rad
         fingers: {finger1_joint: 0.3306, finger2_joint: -0.1137, finger3_joint: -0.1137}
-  - id: 87
+  - id: 195
     class: one_arm
     family: gripper_centre
     effectors:
@@ -798,7 +1770,7 @@ grasps:
         orientation_wxyz: [0.27059805, -0.653281482, -0.653281482, -0.27059805]
         posture: closed_0.03rad
         fingers: {finger1_joint: 0.3306, finger2_joint: -0.1137, finger3_joint: -0.1137}
-  - id: 88
+  - id: 196
     class: one_arm
     family: gripper_centre
     effectors:
@@ -807,7 +1779,7 @@ grasps:
         orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
         posture: closed_0.03rad
         fingers: {finger1_joint: 0.3306, finger2_joint: -0.1137, finger3_joint: -0.1137}
-  - id: 89
+  - id: 197
     class: one_arm
     family: gripper_centre
     effectors:
@@ -816,7 +1788,7 @@ grasps:
         orientation_wxyz: [0.707106781, 0, 0, -0.707106781]
         posture: closed_0.03rad
         fingers: {finger1_joint: 0.3306, finger2_joint: -0.1137, finger3_joint: -0.1137}
-  - id: 90
+  - id: 198
     class: one_arm
     family: gripper_centre
     effectors:
@@ -825,7 +1797,7 @@ grasps:
         orientation_wxyz: [0.5, 0.5, 0.5, -0.5]
         posture: closed_0.03rad
         fingers: {finger1_joint: 0.3306, finger2_joint: -0.1137, finger3_joint: -0.1137}
-  - id: 91
+  - id: 199
     class: one_arm
     family: gripper_centre
     effectors:
@@ -834,7 +1806,7 @@ grasps:
         orientation_wxyz: [0.27059805, 0.653281482, 0.653281482, -0.27059805]
         posture: closed_0.03rad
         fingers: {finger1_joint: 0.3306, finger2_joint: -0.1137, finger3_joint: -0.1137}
-  - id: 92
+  - id: 200
     class: one_arm
     family: gripper_centre
     effectors:
@@ -843,7 +1815,7 @@ grasps:
         orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
         posture: closed_0.03rad
         fingers: {finger1_joint: 0.3306, finger2_joint: -0.1137, finger3_joint: -0.1137}
-  - id: 93
+  - id: 201
     class: one_arm
     family: gripper_centre
     effectors:
@@ -852,7 +1824,7 @@ grasps:
         orientation_wxyz: [0.27059805, -0.653281482, -0.653281482, -0.27059805]
         posture: closed_0.03rad
         fingers: {finger1_joint: 0.3306, finger2_joint: -0.1137, finger3_joint: -0.1137}
-  - id: 94
+  - id: 202
     class: one_arm
     family: gripper_centre
     effectors:
@@ -861,7 +1833,7 @@ grasps:
         orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
         posture: closed_0.03rad
         fingers: {finger1_joint: 0.3306, finger2_joint: -0.1137, finger3_joint: -0.1137}
-  - id: 95
+  - id: 203
     class: one_arm
     family: gripper_centre
     effectors:
@@ -870,7 +1842,7 @@ grasps:
         orientation_wxyz: [0.707106781, 0, 0, -0.707106781]
         posture: closed_0.03rad
         fingers: {finger1_joint: 0.3306, finger2_joint: -0.1137, finger3_joint: -0.1137}
-  - id: 96
+  - id: 204
     class: one_arm
     family: gripper_blue_end
     effectors:
@@ -879,7 +1851,7 @@ grasps:
         orientation_wxyz: [0.5, 0.5, 0.5, -0.5]
         posture: closed_0.11rad
         fingers: {finger1_joint: 0.31, finger2_joint: -0.1603, finger3_joint: 0.1763}
-  - id: 97
+  - id: 205
     class: one_arm
     family: gripper_blue_end
     effectors:
@@ -888,7 +1860,7 @@ grasps:
         orientation_wxyz: [0.27059805, 0.653281482, 0.653281482, -0.27059805]
         posture: closed_0.11rad
         fingers: {finger1_joint: 0.31, finger2_joint: -0.1603, finger3_joint: 0.1763}
-  - id: 98
+  - id: 206
     class: one_arm
     family: gripper_blue_end
     effectors:
@@ -897,7 +1869,7 @@ grasps:
         orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
         posture: closed_0.11rad
         fingers: {finger1_joint: 0.31, finger2_joint: -0.1603, finger3_joint: 0.1763}
-  - id: 99
+  - id: 207
     class: one_arm
     family: gripper_blue_end
     effectors:
@@ -906,7 +1878,7 @@ grasps:
         orientation_wxyz: [0.27059805, -0.653281482, -0.653281482, -0.27059805]
         posture: closed_0.11rad
         fingers: {finger1_joint: 0.31, finger2_joint: -0.1603, finger3_joint: 0.1763}
-  - id: 100
+  - id: 208
     class: one_arm
     family: gripper_blue_end
     effectors:
@@ -915,7 +1887,7 @@ grasps:
         orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
         posture: closed_0.11rad
         fingers: {finger1_joint: 0.31, finger2_joint: -0.1603, finger3_joint: 0.1763}
-  - id: 101
+  - id: 209
     class: one_arm
     family: gripper_blue_end
     effectors:
@@ -924,7 +1896,7 @@ grasps:
         orientation_wxyz: [0.707106781, 0, 0, -0.707106781]
         posture: closed_0.11rad
         fingers: {finger1_joint: 0.31, finger2_joint: -0.1603, finger3_joint: 0.1763}
-  - id: 102
+  - id: 210
     class: one_arm
     family: gripper_blue_end
     effectors:
@@ -933,7 +1905,7 @@ grasps:
         orientation_wxyz: [0.5, 0.5, 0.5, -0.5]
         posture: closed_0.01rad
         fingers: {finger1_joint: 0.31, finger2_joint: -0.1137, finger3_joint: -0.1603}
-  - id: 103
+  - id: 211
     class: one_arm
     family: gripper_blue_end
     effectors:
@@ -942,7 +1914,7 @@ grasps:
         orientation_wxyz: [0.27059805, 0.653281482, 0.653281482, -0.27059805]
         posture: closed_0.01rad
         fingers: {finger1_joint: 0.31, finger2_joint: -0.1137, finger3_joint: -0.1603}
-  - id: 104
+  - id: 212
     class: one_arm
     family: gripper_blue_end
     effectors:
@@ -951,7 +1923,7 @@ grasps:
         orientation_wxyz: [0, 0.707106781, 0.707106781, 0]
         posture: closed_0.01rad
         fingers: {finger1_joint: 0.31, finger2_joint: -0.1137, finger3_joint: -0.1603}
-  - id: 105
+  - id: 213
     class: one_arm
     family: gripper_blue_end
     effectors:
@@ -960,7 +1932,7 @@ grasps:
         orientation_wxyz: [0.27059805, -0.653281482, -0.653281482, -0.27059805]
         posture: closed_0.01rad
         fingers: {finger1_joint: 0.31, finger2_joint: -0.1137, finger3_joint: -0.1603}
-  - id: 106
+  - id: 214
     class: one_arm
     family: gripper_blue_end
     effectors:
@@ -969,7 +1941,7 @@ grasps:
         orientation_wxyz: [0.5, -0.5, -0.5, -0.5]
         posture: closed_0.01rad
         fingers: {finger1_joint: 0.31, finger2_joint: -0.1137, finger3_joint: -0.1603}
-  - id: 107
+  - id: 215
     class: one_arm
     family: gripper_blue_end
     effectors:

@@ -471,7 +471,9 @@ std::vector<Grasp> chessBoxGrasps(const Tools& t) {
 }
 
 // Bar: power wraps at the two grips and the centre (2 stations each) x 6 directions round the
-// bar x thumb towards +X or -X, per hand; the gripper at the same stations x 6 directions.
+// bar x thumb towards +X or -X, per hand; pinches from above that take it off the table (both
+// grips and five centre stations x 3 pinch axes x either way along the bar), per hand
+// (mirrored); the gripper at the wrap stations x 6 directions.
 std::vector<Grasp> barGrasps(const Tools& t) {
   const double grip_mid = kBarLength / 2 - kBarGripLength / 2;
   const double stations[6] = {grip_mid - 0.02,  grip_mid + 0.02, -0.03, 0.03,
@@ -497,6 +499,36 @@ std::vector<Grasp> barGrasps(const Tools& t) {
           if (made) out.push_back({family, {*made}});
         }
       }
+  // Pinches that take the bar off the table: the thumb and index tips closing on the bar's
+  // upper flanks, the hand above it (the pinch axis 100, 105 or 110 deg from the vertical,
+  // round the bar), the pinch point 1.0, 1.2 or 1.4 kBarRadius above the axis (at or just
+  // above the top: lower, the tips close under the bar's sides), at both grips and five centre
+  // stations, either way along the bar; kept where the whole hand stays kClear_m above the
+  // surface the bar lies on (the wraps reach under the bar: they can only take it in the air).
+  const HandPosture pinch = namedPostures(t.sk).at("pinch");
+  const double pinch_stations[9] = {grip_mid - 0.02, grip_mid + 0.02, -0.06, -0.03, 0.0, 0.03,
+                                    0.06, -grip_mid - 0.02, -grip_mid + 0.02};
+  std::vector<Grasp> pinches;
+  for (double x : pinch_stations)
+    for (double dir : {1.0, -1.0})
+      for (double across : {105.0, 100.0, 110.0}) {
+        const Vector3d a = around(Vector3d::UnitX(), Vector3d::UnitZ(), dir * across * kDeg);
+        const std::string family = "pinch_" + region(x);
+        std::optional<EffectorGrasp> made;
+        for (double h : {1.0, 1.2, 1.4}) {
+          made = pinchWire(t, Vector3d(x, 0, kBarRadius + h * kBarRadius), Vector3d(dir, 0, 0), a,
+                           pinch);
+          if (made && allAbove(t, *made, kClear_m) && holds(t, {family, {*made}}) &&
+              holds(t, {family, {mirrored(*made)}}))
+            break;
+          made.reset();
+        }
+        addBothHands(t, pinches, family, made);
+      }
+  for (const auto& g : pinches)
+    if (g.effectors[0].effector == "left_hand") out.push_back(g);
+  for (const auto& g : pinches)
+    if (g.effectors[0].effector == "right_hand") out.push_back(g);
   for (double x : stations)
     for (int k = 0; k < 6; ++k) {
       const Vector3d radial =
@@ -635,8 +667,10 @@ std::string generateGraspSets(const std::string& dir, std::string& report) {
        "tilts) x the gripper on an end handle (2 ends x 3 stations x from outside/above)"},
       {"bar",
        "power grasps at the red end, the centre and the blue end (2 stations each) x 6 "
-       "directions round the bar x thumb towards +X/-X, per hand; gripper at the same stations x "
-       "6 directions"},
+       "directions round the bar x thumb towards +X/-X, per hand; pinches from above, the hand 3 "
+       "mm above the table (2 stations per grip, 5 at the centre x 3 pinch axes 100-110 deg from "
+       "the vertical x either way along the bar), per hand (mirrored); gripper at the power "
+       "grasps' stations x 6 directions"},
       {"mug",
        "handle pinches (5 points x 2 approaches) and body wraps (7 directions away from the "
        "handle, at 6 or 5.5 cm, the hand 3 mm above the table), per hand (mirrored); gripper "
