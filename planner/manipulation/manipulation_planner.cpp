@@ -186,6 +186,46 @@ class TaskPlanner {
   std::int64_t collisionChecks() const { return context_.collisionChecks(); }
 
  private:
+  // Whether some giver posture and some receiver posture at X are clear of each other (both
+  // arms at their grasps at once, the object touched only by their contact links).
+  bool handOverClear(const GraspAssigner& g, const GraspAssigner& r,
+                     const std::vector<PosedAssignment>& gs, const std::vector<PosedAssignment>& rs,
+                     const Eigen::Isometry3d& x) {
+    const std::size_t limit = 24;  // postures tried per side, in enumeration order
+    for (std::size_t i = 0; i < gs.size() && i < limit; ++i)
+      for (std::size_t j = 0; j < rs.size() && j < limit; ++j) {
+        Config q = g.configuration(gs[i], x);
+        const Config qr = r.configuration(rs[j], x);
+        std::vector<int> touching = gs[i].scene_arms;
+        for (int a : rs[j].scene_arms) {
+          const SceneArm& arm = scene_.arms()[a];
+          for (int v : arm.arm_variables) q[arm.mechanism][v] = qr[arm.mechanism][v];
+          for (int v : arm.finger_variables) q[arm.mechanism][v] = qr[arm.mechanism][v];
+          touching.push_back(a);
+        }
+        WorldState state = scene_.worldState(q, x);
+        state.allowed = scene_.allowedFor(touching, -1);
+        if (!context_.inCollision(state)) return true;
+      }
+    return false;
+  }
+
+  // Whether a receiver can take one of its grasps at X while `giver` still holds (both arms at
+  // their grasps at once, clear of each other).
+  bool leavesRoomFor(const PosedAssignment& giver, const std::vector<PosedAssignment>& receivers,
+                     const Eigen::Isometry3d& x) {
+    for (const PosedAssignment& r : receivers) {
+      HoldState both = fromPosed(giver);
+      const HoldState rs = fromPosed(r);
+      for (std::size_t a = 0; a < rs.size(); ++a)
+        if (rs[a].grasp >= 0) both[a] = rs[a];
+      WorldState state = scene_.worldState(configOf(both, x), x);
+      state.allowed = scene_.allowedFor(attached(both), -1);
+      if (!context_.inCollision(state)) return true;
+    }
+    return false;
+  }
+
   // Goal pose per verb (docs/manipulation.md).
   Status goalPose(Eigen::Isometry3d& goal, BodyId& goal_support, bool& release,
                   std::vector<bool>& giver, std::vector<bool>& receiver,
@@ -229,20 +269,32 @@ class TaskPlanner {
         for (std::size_t a = 0; a < scene_.arms().size(); ++a)
           giver[a] = scene_.arms()[a].mechanism == giver_mechanism;
       }
-      // Hand-over pose: between the two actors, first where both can grasp.
+      // Hand-over pose: between the two actors, where the giver and the receiver can grasp at
+      // once with postures clear of each other (docs/manipulation.md "Hand-overs"): along the
+      // line between their bases, the middle first, at heights from 0.9 m, the object turned
+      // about the vertical by quarter turns.
       const Eigen::Vector3d from = problem_.actors[giver_mechanism].world_from_base.translation();
       const Eigen::Vector3d to = problem_.actors[goal_.receiver].world_from_base.translation();
       GraspAssigner g(scene_, giver), r(scene_, receiver);
-      for (double t : {0.5, 0.4, 0.6, 0.3, 0.7}) {
-        Eigen::Isometry3d x = X0_;
-        x.translation().head<2>() = (1 - t) * from.head<2>() + t * to.head<2>();
-        x.translation().z() = std::max(X0_.translation().z() + settings_.pick_up_height_m, 0.9);
-        if (!g.enumerate(context_, x, nullptr, &stats_.ik_calls).empty() &&
-            !r.enumerate(context_, x, nullptr, &stats_.ik_calls).empty()) {
-          goal = x;
-          return Status::success();
-        }
-      }
+      const double lowest = X0_.translation().z() + settings_.pick_up_height_m;
+      for (double t : {0.5, 0.4, 0.6, 0.3, 0.7, 0.2, 0.8})
+        for (double z : {0.9, 1.0, 0.8, 1.1})
+          for (double turn : {0.0, 0.5, -0.5, 1.0}) {
+            Eigen::Isometry3d x = X0_;
+            x.translation().head<2>() = (1 - t) * from.head<2>() + t * to.head<2>();
+            x.translation().z() = std::max(z, lowest);
+            x.linear() =
+                Eigen::AngleAxisd(turn * M_PI, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+                X0_.linear();
+            if (!objectClear(x)) continue;
+            const std::vector<PosedAssignment> gs = g.enumerate(context_, x, nullptr, &stats_.ik_calls);
+            if (gs.empty()) continue;
+            const std::vector<PosedAssignment> rs = r.enumerate(context_, x, nullptr, &stats_.ik_calls);
+            if (!rs.empty() && handOverClear(g, r, gs, rs, x)) {
+              goal = x;
+              return Status::success();
+            }
+          }
       return Status::failure(
           StatusCode::kNoSolution,
           "no hand-over pose between '" + problem_.actors[giver_mechanism].info.name + "' and '" +
@@ -906,10 +958,20 @@ class TaskPlanner {
     const Eigen::Isometry3d x = nodes[first].world_from_object;
     const std::vector<PathEntry>& ends =
         (nodes[last].reset && last != first) ? nodes[last].arriving : nodes[last].list;
-    // Candidate entries, each traced; distinct starting assignments first.
+    // Candidate entries, each traced; distinct starting assignments first. Before a hand-over,
+    // the entries whose grasp leaves room for some receiver's grasp come first.
+    std::vector<int> order(ends.size());
+    for (std::size_t e = 0; e < ends.size(); ++e) order[e] = static_cast<int>(e);
+    if (layer + 1 == layers && !receivers.empty()) {
+      std::vector<char> roomy(ends.size());
+      for (std::size_t e = 0; e < ends.size(); ++e)
+        roomy[e] = leavesRoomFor(ends[e].posed, receivers, nodes[last].world_from_object);
+      std::stable_partition(order.begin(), order.end(), [&](int e) { return roomy[e] != 0; });
+    }
     std::string last_why;
     int tried = 0;
-    for (int e = 0; e < static_cast<int>(ends.size()) && tried < settings_.layer_candidates; ++e) {
+    for (int k = 0; k < static_cast<int>(order.size()) && tried < settings_.layer_candidates; ++k) {
+      const int e = order[k];
       if (seconds(run_start_) > settings_.time_limit_s) {
         failure = Status::failure(StatusCode::kTimeout,
                                   "layer " + std::to_string(layer + 1) + ": time limit reached");
@@ -961,6 +1023,11 @@ class TaskPlanner {
         final_support_ = goal_support_;
       } else if (!receivers.empty()) {
         bool handed = false;
+        // The options of the regrasp: every assignment feasible at the hand-over pose, so that
+        // a giver whose grasp leaves no room can first change hands.
+        std::vector<PathEntry> pool;
+        for (PosedAssignment& p : assigner_.enumerate(context_, xg, nullptr, &stats_.ik_calls))
+          pool.push_back({std::move(p), -1, false});
         for (const PosedAssignment& r : receivers) {
           // The receiver takes its grasp, then the giver lets go and rests.
           HoldState both = end;
@@ -968,7 +1035,7 @@ class TaskPlanner {
           for (std::size_t a = 0; a < rs.size(); ++a)
             if (rs[a].grasp >= 0) both[a] = rs[a];
           std::vector<Piece> attempt;
-          if (regrasp(end, rs, xg, -1, false, {}, attempt, why)) {
+          if (regrasp(end, rs, xg, -1, false, pool, attempt, why)) {
             pieces.insert(pieces.end(), attempt.begin(), attempt.end());
             final_holding_ = rs;
             handed = true;

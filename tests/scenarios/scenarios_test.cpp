@@ -137,11 +137,29 @@ TEST(Scenario, DISABLED_BarSwap) {
   EXPECT_GE(planned.plan.stats.regrasps, 1);
 }
 
-// NOT YET SOLVED (disabled, see docs/manipulation.md "Status"): the shipped scene puts the
-// object out of the seated human's reach (no feasible start grasp).
-TEST(Scenario, DISABLED_GiveMugToRobot) {
+// A hand-over (issue 10): the human takes the mug off the table and gives it to the robot
+// across it. At the hand-over pose the robot's gripper takes its grasp while a human hand
+// still holds, then the human lets go; the hand that carried the mug first passes it to the
+// other hand when its own grasp leaves the gripper no room. The validator checks that the mug
+// is held at every instant and that the robot alone holds it at the end.
+TEST(Scenario, GiveMugToRobot) {
   const PlannedShot planned = planAndValidate(kTasks / "give_mug.yaml");
-  EXPECT_GE(countKind(planned.plan, planner::SegmentKind::kHandOver), 1);
+  ASSERT_TRUE(planned.plan.status.ok());
+  ASSERT_GE(countKind(planned.plan, planner::SegmentKind::kHandOver), 1);
+  // The hand-over segment: the robot moves to its grasp while a human hand holds the mug.
+  for (const planner::PlanSegment& seg : planned.plan.segments) {
+    if (seg.kind != planner::SegmentKind::kHandOver) continue;
+    ASSERT_FALSE(seg.moving_arms.empty());
+    EXPECT_EQ(planned.plan.mechanisms[seg.moving_arms.front().mechanism].name, "robot");
+    ASSERT_FALSE(seg.holds.empty());
+    ASSERT_FALSE(seg.holds.front().holders.empty());
+    EXPECT_EQ(planned.plan.mechanisms[seg.holds.front().holders.front().mechanism].name, "human");
+  }
+  // The last event lets go of a human hand; the robot's grasp comes before it.
+  ASSERT_FALSE(planned.plan.events.empty());
+  const planner::PlanEvent& last = planned.plan.events.back();
+  EXPECT_EQ(last.kind, planner::PlanEvent::Kind::kRelease);
+  EXPECT_EQ(planned.plan.mechanisms[last.arm.mechanism].name, "human");
 }
 
 int objectIndex(const planner::ManipulationPlan& plan, const std::string& name) {
