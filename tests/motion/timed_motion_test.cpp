@@ -145,5 +145,46 @@ TEST(TimedMotion, SegmentsJoinAtRest) {
   EXPECT_LT(worst, 0.05);
 }
 
+// The robot's timed motion in a real plan (give_mug: the robot takes the mug from the human's
+// hand): every robot joint within its URDF velocity and acceleration limits to 1% over the
+// whole shot (central differences at 1 ms), the limits actually used (a time-optimal profile
+// touches one), and the timed motion accepted by the independent validator - the mug held at
+// every instant, the robot alone holding it at the end.
+TEST(TimedMotion, RobotInAHandOverStaysWithinItsLimits) {
+  const std::string task = std::string(INTENT_SOURCE_DIR) + "/assets/tasks/give_mug.yaml";
+  const PlannedShot planned = planShot(task, 1, 60.0);
+  ASSERT_TRUE(planned.plan.status.ok()) << planned.plan.status.message;
+  const std::vector<planner::MechanismKinematics> kinematics =
+      planner::kinematicsOf(planned.problem);
+  const planner::TimedPlan timed(planned.plan, kinematics,
+                                 timingSettingsFor(planned.loaded.shot, planned.problem));
+  int robot = -1;
+  for (size_t m = 0; m < planned.plan.mechanisms.size(); ++m)
+    if (planned.plan.mechanisms[m].name == "robot") robot = static_cast<int>(m);
+  ASSERT_GE(robot, 0);
+  const planner::KinematicTree& tree = *kinematics[static_cast<size_t>(robot)].tree;
+  const Eigen::VectorXd v = tree.velocityLimits(), a = tree.accelerationLimits();
+  const double h = 1e-3;
+  double worst_v = 0, worst_a = 0;
+  for (double t = h; t + h <= timed.duration(); t += h) {
+    const Eigen::VectorXd q0 = timed.at(t - h).mechanism_q[static_cast<size_t>(robot)];
+    const Eigen::VectorXd q1 = timed.at(t).mechanism_q[static_cast<size_t>(robot)];
+    const Eigen::VectorXd q2 = timed.at(t + h).mechanism_q[static_cast<size_t>(robot)];
+    worst_v = std::max(worst_v, ((q2 - q0) / (2 * h)).cwiseQuotient(v).cwiseAbs().maxCoeff());
+    worst_a =
+        std::max(worst_a, ((q2 - 2 * q1 + q0) / (h * h)).cwiseQuotient(a).cwiseAbs().maxCoeff());
+  }
+  std::printf("give_mug robot: peak velocity %.3f, peak acceleration %.3f of the limits\n",
+              worst_v, worst_a);
+  EXPECT_LE(worst_v, 1.01);
+  EXPECT_LE(worst_a, 1.01);
+  EXPECT_GT(std::max(worst_v, worst_a), 0.99);
+  const validation::PlanValidator validator(planned.problem);
+  const validation::ValidationReport report =
+      validator.validate(timedAsPlan(planned.plan, timed, 240.0));
+  EXPECT_TRUE(report.ok()) << report.summary();
+  EXPECT_LT(report.max_drift_m, 1e-3);
+}
+
 }  // namespace
 }  // namespace intent::app
