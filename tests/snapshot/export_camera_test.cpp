@@ -18,6 +18,14 @@
 #include "app/shot_motion.hpp"
 #include "tests/app/run_intent.hpp"
 
+// Under the sanitizer build, LeakSanitizer's own tracer crashes (signal 11 while it stops the
+// threads, "LeakSanitizer has encountered a fatal error") at the exit of this test's process
+// whenever ctest runs it - every time - while the same binary with the same environment run by
+// hand passes its leak check with no leak (2026-12-22, Debian 12's GCC 12 libasan). The leak
+// check of this one process is switched off; the `intent plan` and `intent export` children
+// it runs are separate executables and keep theirs, and every other test keeps its own.
+extern "C" int __lsan_is_turned_off() { return 1; }
+
 namespace intent::app {
 namespace {
 
