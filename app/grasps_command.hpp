@@ -18,6 +18,7 @@
 #include "app/exit_codes.hpp"
 #include "app/rig_file.hpp"
 #include "app/urdf.hpp"
+#include "app/rig_effector.hpp"
 #include "planner/manipulation/grasp_generator.hpp"
 
 namespace intent::app {
@@ -29,12 +30,6 @@ extern const char* const kGraspsHelp;
 // Runs `intent grasps` with the arguments after the command word. Throws InputError.
 ExitCode runGraspsCommand(const std::vector<std::string>& args, Console& console);
 
-// One hand of a rig as a generator effector ("left_hand"/"right_hand"): the hand bone and its
-// descendants, their posture-key DOFs and collision capsules (`capsules` where the rig gives
-// them, else the fitted one), the roles by VRM bone names, the rig's hand contact geometry
-// and its pinch and wrap postures. Throws InputError at the rig file when the hand has no
-// finger bones with finger DOFs.
-planner::GeneratorEffector rigHandEffector(const RigFile& rig, const std::string& side);
 
 // A robot's gripper as a generator effector ("gripper"): effector frame = link `tool` (+Z
 // approaches), the finger joints of robotFingerJoints with their collision geometry, each

@@ -5,6 +5,7 @@
 #include <system_error>
 
 #include "app/did_you_mean.hpp"
+#include "app/rig_effector.hpp"
 #include "app/grasps_command.hpp"
 #include "app/task_script_compiler.hpp"
 #include "app/yaml_document.hpp"

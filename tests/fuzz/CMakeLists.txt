@@ -39,6 +39,8 @@ add_executable(task_script_fuzz
   ${INTENT_ROOT}/app/task_script_units.cpp
   ${INTENT_ROOT}/app/grasp_set_reader.cpp
   ${INTENT_ROOT}/app/rig_file.cpp
+  # `grasps: auto` is checked to have a hand to generate for (the rig's hand as an effector).
+  ${INTENT_ROOT}/app/rig_effector.cpp
   ${INTENT_ROOT}/app/yaml_document.cpp
   ${INTENT_ROOT}/planner/manipulation/grasp.cpp
   ${INTENT_ROOT}/app/asset_check.cpp
