@@ -10,6 +10,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <fstream>
 
 #include "app/auto_grasps.hpp"
@@ -20,6 +21,7 @@
 #include "app/rig_file.hpp"
 #include "app/task_script.hpp"
 #include "tests/app/run_intent.hpp"
+#include "tests/app/temp_cache_home.hpp"
 
 namespace intent::app {
 namespace {
@@ -32,23 +34,11 @@ const fs::path kAssets = fs::path(INTENT_SOURCE_DIR) / "assets";
 class AutoGrasps : public ::testing::Test {
  protected:
   void SetUp() override {
-    root_ = fs::temp_directory_path() /
-            ("intent-auto-grasps-" + std::to_string(getpid()) + "-" +
-             ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(root_);
-    fs::create_directories(root_);
-    const char* old = std::getenv("XDG_CACHE_HOME");
-    if (old) old_xdg_ = old;
-    had_xdg_ = old != nullptr;
-    setenv("XDG_CACHE_HOME", (root_ / "cache").c_str(), 1);
+    home_.emplace("intent-auto-grasps-" +
+                  std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    root_ = home_->root();
   }
-  void TearDown() override {
-    if (had_xdg_)
-      setenv("XDG_CACHE_HOME", old_xdg_.c_str(), 1);
-    else
-      unsetenv("XDG_CACHE_HOME");
-    fs::remove_all(root_);
-  }
+  void TearDown() override { home_.reset(); }
 
   // place_glasses' scene with the glasses' `grasps` line replaced by `grasps_line` (none when
   // empty) and `extra` added to the glasses' entry.
@@ -79,9 +69,8 @@ class AutoGrasps : public ::testing::Test {
 
   fs::path cacheFolder() const { return root_ / "cache" / "intent" / "grasps"; }
 
+  std::optional<intent::testing::TempCacheHome> home_;
   fs::path root_;
-  std::string old_xdg_;
-  bool had_xdg_ = false;
 };
 
 void expectSameGrasps(const planner::GraspSet& a, const planner::GraspSet& b) {

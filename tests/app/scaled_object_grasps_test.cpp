@@ -23,6 +23,7 @@
 #include "app/model_cache.hpp"
 #include "app/rig_file.hpp"
 #include "app/task_script.hpp"
+#include "tests/app/temp_cache_home.hpp"
 
 namespace intent::app {
 namespace {
@@ -34,19 +35,10 @@ const fs::path kAssets = fs::path(INTENT_SOURCE_DIR) / "assets";
 class ScaledObjectGrasps : public ::testing::Test {
  protected:
   void SetUp() override {
-    root_ = fs::temp_directory_path() / ("intent-scaled-grasps-" + std::to_string(getpid()));
-    fs::remove_all(root_);
-    fs::create_directories(root_);
-    if (const char* old = std::getenv("XDG_CACHE_HOME")) old_xdg_ = old;
-    setenv("XDG_CACHE_HOME", (root_ / "cache").c_str(), 1);
+    home_.emplace("intent-scaled-grasps");
+    root_ = home_->root();
   }
-  void TearDown() override {
-    if (old_xdg_)
-      setenv("XDG_CACHE_HOME", old_xdg_->c_str(), 1);
-    else
-      unsetenv("XDG_CACHE_HOME");
-    fs::remove_all(root_);
-  }
+  void TearDown() override { home_.reset(); }
   // place_glasses.yaml (assets/tasks) with absolute paths, the glasses' grasps and scale given.
   fs::path script(const std::string& grasps) {
     const fs::path path = root_ / "scaled_glasses.yaml";
@@ -70,8 +62,8 @@ class ScaledObjectGrasps : public ::testing::Test {
         << "  - place glasses on table at [-0.30, 0.25]\n";
     return path;
   }
+  std::optional<intent::testing::TempCacheHome> home_;
   fs::path root_;
-  std::optional<std::string> old_xdg_;
 };
 
 TEST_F(ScaledObjectGrasps, HandMadeSetIsRefused) {

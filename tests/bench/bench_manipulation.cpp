@@ -48,6 +48,16 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
+// One planning run with seed `seed` and the time limit (and, when > 0, the lattice cell).
+planner::ManipulationPlan planWithSeed(const planner::ManipulationProblem& problem, int seed,
+                                       double time_limit_s, double cell_m = 0) {
+  planner::ManipulationSettings settings;
+  settings.seed = static_cast<std::uint64_t>(seed);
+  settings.time_limit_s = time_limit_s;
+  if (cell_m > 0) settings.object_path.cell_m = cell_m;
+  return planner::planManipulation(problem, settings);
+}
+
 // The plan's first and last pose of object 0 (the default plan of the scaling runs).
 std::pair<Eigen::Vector3d, Eigen::Vector3d> objectEnds(const planner::ManipulationPlan& plan) {
   const auto& first = plan.segments.front().path.front().world_from_object.front();
@@ -104,11 +114,7 @@ int scaling(int seeds, double time_limit_s) {
     double cell = defaults.object_path.cell_m;
     if (c.grid > 0) cell = side / c.grid;
     for (int seed = 1; seed <= seeds; ++seed) {
-      planner::ManipulationSettings settings;
-      settings.seed = static_cast<std::uint64_t>(seed);
-      settings.time_limit_s = time_limit_s;
-      settings.object_path.cell_m = cell;
-      const planner::ManipulationPlan plan = planner::planManipulation(problem, settings);
+      const planner::ManipulationPlan plan = planWithSeed(problem, seed, time_limit_s, cell);
       const planner::PlanStats& s = plan.stats;
       solved += plan.status.ok() ? 1 : 0;
       times.push_back(s.total_s);
@@ -154,10 +160,7 @@ int main(int argc, char** argv) {
     int solved = 0;
     std::vector<double> times;
     for (int seed = 1; seed <= seeds; ++seed) {
-      planner::ManipulationSettings settings;
-      settings.seed = static_cast<std::uint64_t>(seed);
-      settings.time_limit_s = time_limit_s;
-      const planner::ManipulationPlan plan = planner::planManipulation(problem, settings);
+      const planner::ManipulationPlan plan = planWithSeed(problem, seed, time_limit_s);
       const planner::PlanStats& s = plan.stats;
       solved += plan.status.ok() ? 1 : 0;
       times.push_back(s.total_s);
