@@ -186,29 +186,8 @@ class TaskPlanner {
   std::int64_t collisionChecks() const { return context_.collisionChecks(); }
 
  private:
-  // Whether some giver posture and some receiver posture at X are clear of each other (both
-  // arms at their grasps at once, the object touched only by their contact links).
-  bool handOverClear(const GraspAssigner& g, const GraspAssigner& r,
-                     const std::vector<PosedAssignment>& gs, const std::vector<PosedAssignment>& rs,
-                     const Eigen::Isometry3d& x) {
-    const std::size_t limit = 24;  // postures tried per side, in enumeration order
-    for (std::size_t i = 0; i < gs.size() && i < limit; ++i)
-      for (std::size_t j = 0; j < rs.size() && j < limit; ++j) {
-        Config q = g.configuration(gs[i], x);
-        const Config qr = r.configuration(rs[j], x);
-        std::vector<int> touching = gs[i].scene_arms;
-        for (int a : rs[j].scene_arms) {
-          const SceneArm& arm = scene_.arms()[a];
-          for (int v : arm.arm_variables) q[arm.mechanism][v] = qr[arm.mechanism][v];
-          for (int v : arm.finger_variables) q[arm.mechanism][v] = qr[arm.mechanism][v];
-          touching.push_back(a);
-        }
-        WorldState state = scene_.worldState(q, x);
-        state.allowed = scene_.allowedFor(touching, -1);
-        if (!context_.inCollision(state)) return true;
-      }
-    return false;
-  }
+  // Postures per side tried for a hand-over pose, in enumeration order.
+  static constexpr std::size_t kHandOverPostures = 24;
 
   // Whether a receiver can take one of its grasps at X while `giver` still holds (both arms at
   // their grasps at once, clear of each other).
@@ -289,11 +268,13 @@ class TaskPlanner {
             if (!objectClear(x)) continue;
             const std::vector<PosedAssignment> gs = g.enumerate(context_, x, nullptr, &stats_.ik_calls);
             if (gs.empty()) continue;
-            const std::vector<PosedAssignment> rs = r.enumerate(context_, x, nullptr, &stats_.ik_calls);
-            if (!rs.empty() && handOverClear(g, r, gs, rs, x)) {
-              goal = x;
-              return Status::success();
-            }
+            std::vector<PosedAssignment> rs = r.enumerate(context_, x, nullptr, &stats_.ik_calls);
+            if (rs.size() > kHandOverPostures) rs.resize(kHandOverPostures);
+            for (std::size_t i = 0; i < gs.size() && i < kHandOverPostures; ++i)
+              if (leavesRoomFor(gs[i], rs, x)) {
+                goal = x;
+                return Status::success();
+              }
           }
       return Status::failure(
           StatusCode::kNoSolution,
