@@ -1,10 +1,15 @@
 #include "app/render_shot.hpp"
 
 #include <algorithm>
+#include <condition_variable>
+#include <deque>
+#include <exception>
 #include <cstdio>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <system_error>
+#include <thread>
 
 #include "engine/media/atomic_file.hpp"
 #include "engine/media/contact_sheet.hpp"
@@ -99,6 +104,116 @@ Eigen::AlignedBox3f instanceBounds(const engine::Model& model,
   return box;
 }
 
+// Draws the frames of a shot on `count` threads, each with its own engine::Renderer (its own GL
+// context, models and static layer): thread k draws the k-th, (k+count)-th, ... of `frames`, and
+// next() hands the images back in the order of `frames`. On llvmpipe one context's vertex work
+// and triangle set-up run on the thread that issues the draws while its rasteriser threads wait,
+// and its read-back waits for them: with two contexts one frame is set up while another
+// rasterises, so two cores are busy. Every frame's pixels depend only on the frame (the static
+// layer is the same pixels as a full redraw; a frame range equals the same frames of a full
+// render), so the images are those of one renderer drawing every frame.
+class FramePipeline {
+ public:
+  FramePipeline(int count, const engine::RenderSettings& settings, const ShotScene& scene,
+                const engine::Animation& animation, const Eigen::AlignedBox3f& light_bounds,
+                const engine::Camera& camera, const std::vector<int>& frames)
+      : frames_(frames), workers_(static_cast<size_t>(count)) {
+    for (size_t k = 0; k < workers_.size(); ++k)
+      workers_[k].thread = std::thread([this, k, settings, &scene, &animation, light_bounds,
+                                        camera] {
+        run(workers_[k], k, settings, scene, animation, light_bounds, camera);
+      });
+  }
+  FramePipeline(const FramePipeline&) = delete;
+  FramePipeline& operator=(const FramePipeline&) = delete;
+
+  ~FramePipeline() {
+    {
+      std::lock_guard lock(mutex_);
+      stop_ = true;
+    }
+    changed_.notify_all();
+    for (Worker& w : workers_)
+      if (w.thread.joinable()) w.thread.join();
+  }
+
+  // Waits until every renderer is made and loaded; rethrows the first failure (engine::GpuError).
+  void waitUntilReady() {
+    std::unique_lock lock(mutex_);
+    for (Worker& w : workers_) {
+      changed_.wait(lock, [&] { return w.ready || w.error; });
+      if (w.error) std::rethrow_exception(w.error);
+    }
+  }
+
+  // The next frame's image, in the order of `frames`; rethrows a renderer's failure.
+  engine::Image next() {
+    Worker& w = workers_[taken_ % workers_.size()];
+    ++taken_;
+    std::unique_lock lock(mutex_);
+    changed_.wait(lock, [&] { return !w.done.empty() || w.error; });
+    if (w.done.empty()) std::rethrow_exception(w.error);
+    engine::Image image = std::move(w.done.front());
+    w.done.pop_front();
+    lock.unlock();
+    changed_.notify_all();
+    return image;
+  }
+
+ private:
+  struct Worker {
+    std::thread thread;
+    bool ready = false;
+    std::exception_ptr error;
+    std::deque<engine::Image> done;  // drawn, not yet taken (at most kAhead)
+  };
+  static constexpr size_t kAhead = 2;
+
+  void run(Worker& w, size_t k, const engine::RenderSettings& settings, const ShotScene& scene,
+           const engine::Animation& animation, const Eigen::AlignedBox3f& light_bounds,
+           const engine::Camera& camera) {
+    try {
+      engine::Renderer renderer(settings);
+      std::vector<engine::ModelHandle> handles;
+      for (const engine::ShotInstance& instance : scene.instances)
+        handles.push_back(renderer.upload(scene.models[static_cast<size_t>(instance.model)]));
+      AnimatedScene animated(scene, animation, handles);
+      animated.scene().light_bounds = light_bounds;
+      {
+        std::lock_guard lock(mutex_);
+        w.ready = true;
+      }
+      changed_.notify_all();
+      for (size_t i = k; i < frames_.size(); i += workers_.size()) {
+        {
+          std::unique_lock lock(mutex_);
+          changed_.wait(lock, [&] { return stop_ || w.done.size() < kAhead; });
+          if (stop_) return;
+        }
+        engine::Image image = renderer.render(animated.at(frames_[i]), camera);
+        {
+          std::lock_guard lock(mutex_);
+          w.done.push_back(std::move(image));
+        }
+        changed_.notify_all();
+      }
+    } catch (...) {
+      {
+        std::lock_guard lock(mutex_);
+        w.error = std::current_exception();
+      }
+      changed_.notify_all();
+    }
+  }
+
+  const std::vector<int> frames_;
+  std::vector<Worker> workers_;
+  size_t taken_ = 0;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  bool stop_ = false;
+};
+
 }  // namespace
 
 Eigen::AlignedBox3f shotBounds(const ShotScene& scene, const engine::Animation& animation) {
@@ -175,21 +290,26 @@ RenderReport renderShot(const Shot& shot, const ShotScene& scene,
   if (request.output_dir.empty() && request.video.empty() && request.contact_sheet.empty())
     throw InputError({}, "nothing to write: give an output folder, a video or a contact sheet");
 
-  // Everything that can fail on input or on this machine happens before a file exists.
+  // Frames to draw, in order (with --resume, the complete ones are kept).
+  std::vector<int> to_draw;
+  for (int frame = first; frame <= last; ++frame)
+    if (!(request.resume && !request.output_dir.empty() &&
+          engine::isCompleteImage(request.output_dir / frameName(shot, frame), request.width,
+                                  request.height)))
+      to_draw.push_back(frame);
+
+  // Everything that can fail on input or on this machine happens before a file exists: the
+  // renderers (each its own GL context, on its own thread) are made and loaded first.
   engine::RenderSettings settings = renderSettings(request.quality, request.width, request.height);
   settings.static_layer = request.static_layer;
-  engine::Renderer renderer(settings);
-  std::vector<engine::ModelHandle> handles;
-  for (const engine::ShotInstance& instance : scene.instances)
-    handles.push_back(renderer.upload(scene.models[static_cast<size_t>(instance.model)]));
-  AnimatedScene animated(scene, animation, handles);
-
   // Bounds of the whole shot: still instances once, moving ones at every frame (not only the
   // range asked for, so a range frames and lights exactly as the full render does).
   const Eigen::AlignedBox3f shot_bounds = shotBounds(scene, animation);
-  animated.scene().light_bounds = shot_bounds;
   const float aspect = static_cast<float>(request.width) / static_cast<float>(request.height);
   const engine::Camera camera = shotCamera(shot, shot_bounds, aspect);
+  const int renderers = std::clamp(request.renderers, 1, std::max(1, static_cast<int>(to_draw.size())));
+  FramePipeline pipeline(renderers, settings, scene, animation, shot_bounds, camera, to_draw);
+  pipeline.waitUntilReady();
 
   if (!request.output_dir.empty()) {
     std::error_code ec;
@@ -215,6 +335,7 @@ RenderReport renderShot(const Shot& shot, const ShotScene& scene,
   std::optional<engine::FrameWriter> writer;
   if (!request.output_dir.empty()) writer.emplace();
   const int total = last - first + 1;
+  size_t next_drawn = 0;
   for (int frame = first; frame <= last; ++frame) {
     const std::filesystem::path path = request.output_dir.empty()
                                            ? std::filesystem::path()
@@ -222,12 +343,12 @@ RenderReport renderShot(const Shot& shot, const ShotScene& scene,
     const bool wanted_on_sheet =
         std::binary_search(sheet_frames.begin(), sheet_frames.end(), frame);
     engine::Image image;
-    if (request.resume && !path.empty() &&
-        engine::isCompleteImage(path, request.width, request.height)) {
+    if (next_drawn >= to_draw.size() || to_draw[next_drawn] != frame) {
       ++report.skipped;
       if (video || wanted_on_sheet) image = engine::readImage(path);
     } else {
-      image = renderer.render(animated.at(frame), camera);
+      image = pipeline.next();
+      ++next_drawn;
       ++report.rendered;
       if (writer) {
         if (video || wanted_on_sheet)

@@ -38,6 +38,9 @@ struct RenderRequest {
   // engine::RenderSettings::static_layer: draw the still instances once per shot (the same
   // pixels); false redraws everything every frame (tests compare the two).
   bool static_layer = true;
+  // Renderers drawing frames at once, each its own GL context on its own thread (frame N+1 is set
+  // up while frame N rasterises); the images are the same for any count. Clamped to the frames.
+  int renderers = 2;
 };
 
 // What a render did.

@@ -15,10 +15,13 @@
 //                   threads, for the render alone) and the 1-minute "load" average.
 // Usage: bench_render [--frames N] [--size WxH] [--msaa N] [--shadow-map N] [--no-ground]
 //                     [--shot-seconds S] [--only-shot] [--no-planned] [--no-blender]
-//                     [--blender-frames N]
-//   case "shot" with "animation":"planned": the shipped task that plans (place_glasses),
+//                     [--blender-frames N] [--planned-task NAME] [--renderers N]
+//   case "shot" with "animation":"planned": a shipped task (glasses_on_head, or NAME)
 //                   planned, timed and bound (app/shot_motion), all its frames (--no-planned
 //                   skips it); "prepare_s" includes planning, "render_fps" excludes it.
+//   Every shot line has "renderers" (app::RenderRequest::renderers: GL contexts drawing frames
+//   at once, 2 as `intent render`; --renderers sets it) and "cores_used" (render CPU time /
+//   render wall time: how much of the machine the render kept busy).
 // (--msaa, --shadow-map, --no-ground split the frame case's cost by pass; --shot-seconds 0
 // skips the shot cases; the shot is 10 s at 24 frames/s by default)
 
@@ -129,13 +132,13 @@ std::string capture(const std::string& command) {
   return out;
 }
 
-// The planned shot cases: the shipped task that plans end to end (place_glasses) planned,
-// timed and bound (app/shot_motion, what `intent render TASK -o DIR` does), every frame of
-// its timed motion rendered; "prepare_s" is compile + load + plan + time + bind.
-void benchPlannedShot(int width, int height) {
+// The planned shot cases: a shipped task planned, timed and bound (app/shot_motion, what
+// `intent render TASK -o DIR` does at the script's 24 frames/s), every frame of its timed motion
+// rendered; "prepare_s" is compile + load + plan + time + bind.
+void benchPlannedShot(const std::string& name, int width, int height, int renderers) {
   namespace fs = std::filesystem;
   using namespace intent::app;
-  const fs::path task = fs::path(INTENT_SOURCE_DIR) / "assets" / "tasks" / "place_glasses.yaml";
+  const fs::path task = fs::path(INTENT_SOURCE_DIR) / "assets" / "tasks" / (name + ".yaml");
   const fs::path out = fs::temp_directory_path() / "intent_bench_planned_shot";
   struct Case {
     const char* name;
@@ -154,15 +157,16 @@ void benchPlannedShot(int width, int height) {
     const ShotMotion motion = buildShotMotion(motion_request);
     const double prepare_s = seconds(start);
     if (!motion.plan.status.ok()) {
-      std::printf("{\"bench\":\"render\",\"case\":\"shot\",\"task\":\"place_glasses\","
+      std::printf("{\"bench\":\"render\",\"case\":\"shot\",\"task\":\"%s\","
                   "\"animation\":\"planned\",\"error\":\"no plan: %s\"}\n",
-                  motion.plan.status.message.c_str());
+                  name.c_str(), motion.plan.status.message.c_str());
       return;
     }
     RenderRequest request;
     request.width = width;
     request.height = height;
     request.quality = c.quality;
+    request.renderers = renderers;
     if (c.video)
       request.video = out / "shot.mp4";
     else
@@ -179,14 +183,15 @@ void benchPlannedShot(int width, int height) {
     for (const auto& e : fs::recursive_directory_iterator(out))
       if (e.is_regular_file()) bytes += e.file_size();
     std::printf(
-        "{\"bench\":\"render\",\"case\":\"shot\",\"task\":\"place_glasses\","
+        "{\"bench\":\"render\",\"case\":\"shot\",\"task\":\"%s\","
         "\"animation\":\"planned\",\"quality\":\"%s\",\"output\":\"%s\",\"width\":%d,"
-        "\"height\":%d,\"shot_s\":%.2f,\"frames\":%d,\"seconds\":%.2f,\"prepare_s\":%.2f,"
-        "\"render_fps\":%.2f,\"fps\":%.2f,\"cpu_ms_per_frame\":%.1f,"
-        "\"render_cpu_ms_per_frame\":%.1f,\"bytes\":%ju,\"load\":%.2f}\n",
-        c.name, c.video ? "mp4" : "png", width, height, motion.motion.duration_s, report.rendered,
-        total, prepare_s, report.rendered / render_s, report.rendered / total,
-        1e3 * cpu / report.rendered, 1e3 * render_cpu / report.rendered, bytes, loadAverage());
+        "\"height\":%d,\"shot_s\":%.2f,\"frames\":%d,\"renderers\":%d,\"seconds\":%.2f,"
+        "\"prepare_s\":%.2f,\"render_fps\":%.2f,\"fps\":%.2f,\"cpu_ms_per_frame\":%.1f,"
+        "\"render_cpu_ms_per_frame\":%.1f,\"cores_used\":%.2f,\"bytes\":%ju,\"load\":%.2f}\n",
+        name.c_str(), c.name, c.video ? "mp4" : "png", width, height, motion.motion.duration_s,
+        report.rendered, renderers, total, prepare_s, report.rendered / render_s,
+        report.rendered / total, 1e3 * cpu / report.rendered, 1e3 * render_cpu / report.rendered,
+        render_cpu / render_s, bytes, loadAverage());
     std::fflush(stdout);
   }
   fs::remove_all(out);
@@ -196,7 +201,8 @@ void benchPlannedShot(int width, int height) {
 // (Workbench, shadows on) renders the same shot exported by Intent's glTF writer - skinned
 // human, props, objects, camera, animation - at the same size, and a last line puts the frame
 // rates side by side.
-void benchShot(double seconds_of_shot, int width, int height, bool blender, int blender_frames) {
+void benchShot(double seconds_of_shot, int width, int height, bool blender, int blender_frames,
+               int renderers) {
   namespace fs = std::filesystem;
   using namespace intent::app;
   const fs::path task = fs::path(INTENT_SOURCE_DIR) / "assets" / "tasks" / "glasses_on_head.yaml";
@@ -215,7 +221,8 @@ void benchShot(double seconds_of_shot, int width, int height, bool blender, int 
     fs::create_directories(out);
     const auto start = Clock::now();
     const double cpu_start = cpuSeconds();
-    // "Plan" + time + bind: the synthetic motion stands in (glasses_on_head does not plan yet).
+    // The synthetic rehearsal motion (everything moves: arms, fingers, chair, glasses) for a
+    // long shot; the planned glasses_on_head is ~4 s (benchPlannedShot).
     Shot shot = compileTaskScript(task);
     shot.fps = 24;
     const ShotScene scene = loadShotScene(shot);
@@ -226,13 +233,16 @@ void benchShot(double seconds_of_shot, int width, int height, bool blender, int 
     request.width = width;
     request.height = height;
     request.quality = c.quality;
+    request.renderers = renderers;
     if (c.video)
       request.video = out / "shot.mp4";
     else
       request.output_dir = out / "frames";
+    const auto render_start = Clock::now();
     const double render_cpu_start = cpuSeconds();
     const RenderReport report = renderShot(shot, scene, animation, request);
     const double render_cpu = cpuSeconds() - render_cpu_start;
+    const double render_s = seconds(render_start);
     const double total = seconds(start);
     const double cpu = cpuSeconds() - cpu_start;
     std::uintmax_t bytes = 0;
@@ -242,12 +252,14 @@ void benchShot(double seconds_of_shot, int width, int height, bool blender, int 
     std::printf(
         "{\"bench\":\"render\",\"case\":\"shot\",\"task\":\"glasses_on_head\","
         "\"animation\":\"synthetic\",\"quality\":\"%s\",\"output\":\"%s\",\"width\":%d,"
-        "\"height\":%d,\"shot_s\":%.1f,\"frames\":%d,\"seconds\":%.2f,\"prepare_s\":%.2f,"
-        "\"fps\":%.2f,\"cpu_ms_per_frame\":%.1f,\"render_cpu_ms_per_frame\":%.1f,"
-        "\"cpu_bound_fps_2_cores\":%.1f,\"bytes\":%ju,\"load\":%.2f}\n",
-        c.name, c.video ? "mp4" : "png", width, height, seconds_of_shot, report.rendered, total,
-        prepare_s, report.rendered / total, 1e3 * cpu / report.rendered,
-        1e3 * render_cpu / report.rendered, 2.0 * report.rendered / cpu, bytes, loadAverage());
+        "\"height\":%d,\"shot_s\":%.1f,\"frames\":%d,\"renderers\":%d,\"seconds\":%.2f,"
+        "\"prepare_s\":%.2f,\"fps\":%.2f,\"cpu_ms_per_frame\":%.1f,"
+        "\"render_cpu_ms_per_frame\":%.1f,\"cores_used\":%.2f,\"cpu_bound_fps_2_cores\":%.1f,"
+        "\"bytes\":%ju,\"load\":%.2f}\n",
+        c.name, c.video ? "mp4" : "png", width, height, seconds_of_shot, report.rendered,
+        renderers, total, prepare_s, report.rendered / total, 1e3 * cpu / report.rendered,
+        1e3 * render_cpu / report.rendered, render_cpu / render_s, 2.0 * report.rendered / cpu,
+        bytes, loadAverage());
     std::fflush(stdout);
   }
   fs::remove_all(out);
@@ -305,7 +317,8 @@ int main(int argc, char** argv) {
   int frames = 48, width = 1280, height = 720, msaa = 4, shadow_map = 2048;
   bool ground = true, only_shot = false, blender = true, planned = true;
   double shot_seconds = 10;
-  int blender_frames = 6;
+  int blender_frames = 6, renderers = intent::app::RenderRequest{}.renderers;
+  std::string planned_task = "glasses_on_head";
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--frames" && i + 1 < argc)
@@ -328,16 +341,21 @@ int main(int argc, char** argv) {
       blender = false;
     else if (arg == "--blender-frames" && i + 1 < argc)
       blender_frames = std::atoi(argv[++i]);
+    else if (arg == "--planned-task" && i + 1 < argc)
+      planned_task = argv[++i];
+    else if (arg == "--renderers" && i + 1 < argc)
+      renderers = std::atoi(argv[++i]);
     else {
       std::fprintf(stderr,
                    "usage: bench_render [--frames N] [--size WxH] [--msaa N] [--shadow-map N] "
                    "[--no-ground] [--shot-seconds S] [--only-shot] [--no-planned] [--no-blender] "
-                   "[--blender-frames N]\n");
+                   "[--blender-frames N] [--planned-task NAME] [--renderers N]\n");
       return 2;
     }
   }
-  if (planned) benchPlannedShot(width, height);
-  if (shot_seconds > 0) benchShot(shot_seconds, width, height, blender, blender_frames);
+  if (planned) benchPlannedShot(planned_task, width, height, renderers);
+  if (shot_seconds > 0)
+    benchShot(shot_seconds, width, height, blender, blender_frames, renderers);
   if (only_shot) return 0;
   RenderSettings settings;
   settings.width = width;

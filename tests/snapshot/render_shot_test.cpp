@@ -176,6 +176,26 @@ TEST(RenderShotAnimated, FrameRangeIsPixelIdenticalToTheFullRender) {
         << "frame " << f;
 }
 
+// The full render above draws with RenderRequest's default two renderers (two GL contexts on two
+// threads, frames handed out alternately and collected in order). One renderer drawing every
+// frame, and three drawing frames 3-9 (7 frames: the threads get 3, 2 and 2), give the same
+// files: the same pixels, each under its own frame number.
+TEST(RenderShotAnimated, AnyNumberOfRenderersGivesTheSameFrames) {
+  ASSERT_EQ(RenderRequest{}.renderers, 2);
+  for (const int renderers : {1, 3}) {
+    const auto dir = freshDir("animated_renderers_" + std::to_string(renderers));
+    RenderRequest request = makeRequest(dir, renderers == 1 ? 1 : 3, renderers == 1 ? 0 : 9, 160, 90);
+    request.renderers = renderers;
+    const RenderReport report =
+        renderShot(glassesShot().shot, glassesShot().scene, glassesShot().animation, request);
+    EXPECT_EQ(report.rendered, renderers == 1 ? 12 : 7);
+    for (int f = report.first_frame; f <= report.last_frame; ++f)
+      EXPECT_EQ(engine::readImage(framePath(dir, f)).rgb,
+                engine::readImage(framePath(fullRender(), f)).rgb)
+          << renderers << " renderer(s), frame " << f;
+  }
+}
+
 TEST(RenderShotAnimated, RangeOutsideTheShotIsRefused) {
   RenderRequest request = makeRequest(freshDir("animated_outside"), 10, 13, 160, 90);
   EXPECT_THROW(
