@@ -6,6 +6,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <numbers>
 #include <optional>
 #include <random>
@@ -217,6 +218,47 @@ bool pushOn(const Tools& t, GraspEffector& g, const Vector3d& dir, double max_m 
   return true;
 }
 
+// Closes `keys` together from their values in g.fingers along the straight line to `to`, and
+// stops where a link they move first touches the object (steps of at most 0.02 rad per joint,
+// then 14 bisections, to about 1e-6 rad); true if it stopped on a contact.
+bool closeTogether(const Tools& t, GraspEffector& g, const std::vector<std::string>& keys,
+                   const std::vector<double>& to) {
+  const EffectorModel& model = t.effector.model;
+  std::vector<int> moved;
+  for (const auto& k : keys)
+    for (int l : model.movedBy(k))
+      if (std::find(moved.begin(), moved.end(), l) == moved.end()) moved.push_back(l);
+  std::vector<double> from;
+  double span = 0;
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    from.push_back(g.fingers[keys[i]]);
+    span = std::max(span, std::abs(to[i] - from[i]));
+  }
+  auto at = [&](double s) {
+    EffectorPosture p = g.fingers;
+    for (std::size_t i = 0; i < keys.size(); ++i) p[keys[i]] = from[i] + s * (to[i] - from[i]);
+    return p;
+  };
+  auto clear = [&](double s) {
+    return linksClearance(t.object, model, at(s), g.object_from_effector, moved) >= 0;
+  };
+  const int n = std::max(1, static_cast<int>(std::ceil(span / 0.02)));
+  double lo = 0;
+  for (int i = 1; i <= n; ++i) {
+    const double hi = static_cast<double>(i) / n;
+    if (clear(hi)) {
+      lo = hi;
+      continue;
+    }
+    double a = lo, b = hi;
+    for (int k = 0; k < 14; ++k) (clear(0.5 * (a + b)) ? a : b) = 0.5 * (a + b);
+    g.fingers = at(a);
+    return true;
+  }
+  g.fingers = at(1.0);
+  return false;
+}
+
 void closeKey(const Tools& t, GraspEffector& g, const std::string& key, double target) {
   closeByAdvancement(t.object, t.effector.model, g.fingers, g.object_from_effector, key, target);
 }
@@ -228,21 +270,47 @@ EffectorPosture zeroPosture(const EffectorModel& m) {
   return p;
 }
 
-// Pinch at m: closing direction u (thumb -> index), approach a (perpendicular to u).
-std::optional<GraspEffector> makePinch(const Tools& t, const Vector3d& m, const Vector3d& u,
-                                       const Vector3d& a) {
-  const HandRoles& h = t.effector.hand;
-  const EffectorModel& model = t.effector.model;
+// The effector pose that puts the pinch posture's pad midpoint at m, closing along u (thumb ->
+// index), the palm-to-pinch direction a (perpendicular to u).
+Isometry3d pinchPose(const HandFrame& f, const Vector3d& m, const Vector3d& u, const Vector3d& a) {
   Matrix3d object_frame;
   object_frame << u, a.cross(u), a;
+  Isometry3d x = Isometry3d::Identity();
+  x.linear() = object_frame * f.pinch_frame.transpose();
+  x.translation() = m - x.linear() * f.pinch_point;
+  return x;
+}
+
+// How well a hand pose can take the object from the surface it rests on (docs/grasp-sets.md
+// "Ranking"): 0 = every capsule of the hand at `posture` at least kAboveBase_m above the
+// object's base (object z = base_z, where `on:` sets it down) and the palm facing down (its
+// normal's z at most -0.5); 1 = above the base, palm facing down at most half-way (z <= 0);
+// 2 = the rest (a hand under or beside the base, or palm up: hand-overs, objects held up).
+constexpr double kAboveBase_m = 0.003;
+int takeRank(const GeneratorEffector& e, const EffectorPosture& posture, const Isometry3d& pose,
+             double base_z) {
+  const auto world = poseEffector(e.model, posture, pose);
+  for (std::size_t i = 0; i < e.model.links.size(); ++i)
+    for (const Capsule& c : e.model.links[i].capsules)
+      for (const Vector3d& end : {c.a, c.b})
+        if ((world[i] * end).z() - c.radius_m < base_z + kAboveBase_m) return 2;
+  const double palm_z = (pose.linear() * e.hand.palm_normal).z();
+  return palm_z <= -0.5 ? 0 : palm_z <= 0.0 ? 1 : 2;
+}
+
+// Pinch at m: closing direction u (thumb -> index), approach a (perpendicular to u).
+// Pinch with the hand at `pose` (pinchPose): index and thumb opened, the tucked fingers opened
+// until clear, then the index (last joint, middle joint) and the thumb (last, middle, base)
+// close until each touches.
+std::optional<GraspEffector> makePinchAt(const Tools& t, const Isometry3d& pose) {
+  const HandRoles& h = t.effector.hand;
+  const EffectorModel& model = t.effector.model;
   GraspEffector g;
   g.effector = model.name;
   g.posture = "pinch";
   g.fingers = zeroPosture(model);
   for (const auto& [k, v] : h.pinch) g.fingers[k] = v;
-  g.object_from_effector = Isometry3d::Identity();
-  g.object_from_effector.linear() = object_frame * t.frame.pinch_frame.transpose();
-  g.object_from_effector.translation() = m - g.object_from_effector.linear() * t.frame.pinch_point;
+  g.object_from_effector = pose;
   const auto& index = h.fingers[0];
   const auto& thumb = h.thumb;
   g.fingers[index.keys[1]] -= 0.45;
@@ -284,6 +352,145 @@ std::optional<GraspEffector> makePinch(const Tools& t, const Vector3d& m, const 
                                                    : model.limits(thumb.keys[0]).second;
   closeKey(t, g, thumb.keys[0], std::max(meta, g.fingers[thumb.keys[0]]));
   return g;
+}
+
+// The pinch posture opened to a gap: index (middle, last joint) and thumb (base, middle, last
+// joint) opened together along one line in joint space - the opening makePinch starts from -
+// until the distance between the pads' tip spheres is `gap`; the pinch frame and point as
+// handFrame's, for that posture (the point midway between the pads' surfaces).
+struct PinchAperture {
+  EffectorPosture fingers;
+  Vector3d point = Vector3d::Zero();
+  Matrix3d frame = Matrix3d::Identity();
+  bool ok = false;
+};
+
+PinchAperture pinchAperture(const GeneratorEffector& e, double gap) {
+  const HandRoles& h = e.hand;
+  const EffectorModel& model = e.model;
+  const auto& index = h.fingers[0];
+  const auto& thumb = h.thumb;
+  const std::vector<std::pair<std::string, double>> opening = {
+      {index.keys[1], -0.45}, {index.keys[2], -0.45}, {thumb.keys[0], -0.4},
+      {thumb.keys[1], -0.6},  {thumb.keys[2], -0.6}};
+  auto posture = [&](double s) {
+    EffectorPosture p = zeroPosture(model);
+    for (const auto& [k, v] : h.pinch) p[k] = v;
+    for (const auto& [k, d] : opening) {
+      const auto [lo, hi] = model.limits(k);
+      p[k] = std::clamp(p[k] + s * d, lo, hi);
+    }
+    return p;
+  };
+  struct Tips {
+    Vector3d index, thumb;
+    double ri, rt;
+  };
+  auto tips = [&](const EffectorPosture& p) {
+    const auto world = poseEffector(model, p, Isometry3d::Identity());
+    const auto [i, ri] = linkTip(model, world, index.links[2]);
+    const auto [t, rt] = linkTip(model, world, thumb.links[2]);
+    return Tips{i, t, ri, rt};
+  };
+  auto gapAt = [&](double s) {
+    const Tips t = tips(posture(s));
+    return (t.index - t.thumb).norm() - t.ri - t.rt;
+  };
+  double lo = 0, hi = 2;  // up to twice makePinch's opening (clamped at the limits)
+  if (gapAt(hi) < gap) return {};
+  if (gapAt(lo) > gap) hi = lo;
+  for (int k = 0; k < 30 && hi > lo; ++k) (gapAt(0.5 * (lo + hi)) < gap ? lo : hi) = 0.5 * (lo + hi);
+  PinchAperture out;
+  out.fingers = posture(hi);
+  const Tips t = tips(out.fingers);
+  const Vector3d k = (t.index - t.thumb).normalized();
+  out.point = t.thumb + (t.rt + 0.5 * ((t.index - t.thumb).norm() - t.ri - t.rt)) * k;
+  Vector3d a = out.point - h.palm_point;
+  a = (a - a.dot(k) * k).normalized();
+  out.frame.col(0) = k;
+  out.frame.col(1) = a.cross(k);
+  out.frame.col(2) = a;
+  out.ok = true;
+  return out;
+}
+
+// The hand pose for an aperture: its pad midpoint at m, closing along u, palm-to-pinch along a.
+Isometry3d aperturePose(const PinchAperture& p, const Vector3d& m, const Vector3d& u,
+                        const Vector3d& a) {
+  Matrix3d object_frame;
+  object_frame << u, a.cross(u), a;
+  Isometry3d x = Isometry3d::Identity();
+  x.linear() = object_frame * p.frame.transpose();
+  x.translation() = m - x.linear() * p.point;
+  return x;
+}
+
+// A pinch across a thin part of known width at m (the chord along u, thumb -> index): the pinch
+// posture opened to that width (pinchAperture), placed so the pads' tip spheres lie on the
+// chord's line on either side of m, each touching the part's surface (the gap is the width less
+// the contact resolution on each side); the tucked fingers open until clear. None when a link
+// other than the two pads is in the object (no room for the hand from this side).
+std::optional<GraspEffector> makeAperturePinch(const Tools& t, const PinchAperture& ap,
+                                               const Vector3d& m, const Vector3d& u,
+                                               const Vector3d& a) {
+  const HandRoles& h = t.effector.hand;
+  const EffectorModel& model = t.effector.model;
+  if (!ap.ok) return std::nullopt;
+  GraspEffector g;
+  g.effector = model.name;
+  g.posture = "pinch";
+  g.fingers = ap.fingers;
+  g.object_from_effector = aperturePose(ap, m, u, a);
+  for (std::size_t f = 1; f < h.fingers.size(); ++f)
+    for (auto it = h.fingers[f].keys.rbegin(); it != h.fingers[f].keys.rend(); ++it) {
+      const std::string& k = *it;
+      const auto moved = model.movedBy(k);
+      const double floor = std::max(0.0, model.limits(k).first);
+      while (g.fingers[k] > floor &&
+             linksClearance(t.object, model, g.fingers, g.object_from_effector, moved) < 0)
+        g.fingers[k] = std::max(floor, g.fingers[k] - 0.05);
+    }
+  // Where a pad's phalanx, not its tip, meets the part first (the phalanx slanting across it),
+  // index and thumb open on together (0.05 of the opening per step) until clear, then each
+  // closes back along the same line until it touches.
+  const auto& index = h.fingers[0];
+  const auto& thumb = h.thumb;
+  const std::vector<std::pair<std::string, double>> opening = {
+      {index.keys[1], -0.45}, {index.keys[2], -0.45}, {thumb.keys[0], -0.4},
+      {thumb.keys[1], -0.6},  {thumb.keys[2], -0.6}};
+  std::vector<int> pads_moved = model.movedBy(index.keys[1]);
+  for (int l : model.movedBy(thumb.keys[0])) pads_moved.push_back(l);
+  for (int step = 0; step < 40 && linksClearance(t.object, model, g.fingers,
+                                                 g.object_from_effector, pads_moved) < 0;
+       ++step)
+    for (const auto& [k, d] : opening) {
+      const auto [lo, hi] = model.limits(k);
+      g.fingers[k] = std::clamp(g.fingers[k] + 0.05 * d, lo, hi);
+    }
+  for (const auto* c : {&index, &thumb}) {
+    std::vector<std::string> keys;
+    std::vector<double> to;
+    for (const auto& [k, d] : opening) {
+      if (std::find(c->keys.begin(), c->keys.end(), k) == c->keys.end()) continue;
+      keys.push_back(k);
+      to.push_back(std::max(g.fingers[k], h.pinch.count(k) ? h.pinch.at(k) : g.fingers[k]));
+    }
+    closeTogether(t, g, keys, to);
+  }
+  std::vector<int> others;
+  for (int i : allLinks(model))
+    if (model.links[static_cast<std::size_t>(i)].name != h.fingers[0].links[2] &&
+        model.links[static_cast<std::size_t>(i)].name != h.thumb.links[2])
+      others.push_back(i);
+  if (linksClearance(t.object, model, g.fingers, g.object_from_effector, others) < 0)
+    return std::nullopt;
+  return g;
+}
+
+// Pinch at m: closing direction u (thumb -> index), approach a (perpendicular to u).
+std::optional<GraspEffector> makePinch(const Tools& t, const Vector3d& m, const Vector3d& u,
+                                       const Vector3d& a) {
+  return makePinchAt(t, pinchPose(t.frame, m, u, a));
 }
 
 // Curls each finger: knuckle, middle joint, last joint, each until a link it moves touches.
@@ -555,6 +762,7 @@ std::vector<Vector3d> gravityDirections() {
 struct Candidate {
   std::string family;
   std::vector<std::function<std::optional<GraspEffector>()>> make;  // one per effector
+  int rank = 0;  // takeRank of its starting pose (0 first; families without one: 0)
 };
 
 // Keeps at most n of `all`, spread: a seeded shuffle, then the first n in original order.
@@ -569,6 +777,24 @@ std::vector<T> spreadSubset(std::vector<T> all, std::size_t n, std::mt19937_64& 
   std::sort(order.begin(), order.end());
   std::vector<T> out;
   for (std::size_t i : order) out.push_back(std::move(all[i]));
+  return out;
+}
+
+// Keeps at most n candidates, the best-ranked first: all of rank 0 (spread over them, as
+// spreadSubset, when they are more than n), then of rank 1, then 2; in their original order.
+std::vector<Candidate> rankedSubset(std::vector<Candidate> all, std::size_t n,
+                                    std::mt19937_64& rng) {
+  std::vector<std::size_t> chosen;
+  for (int rank = 0; rank <= 2 && chosen.size() < n; ++rank) {
+    std::vector<std::size_t> of_rank;
+    for (std::size_t i = 0; i < all.size(); ++i)
+      if (all[i].rank == rank) of_rank.push_back(i);
+    of_rank = spreadSubset(std::move(of_rank), n - chosen.size(), rng);
+    chosen.insert(chosen.end(), of_rank.begin(), of_rank.end());
+  }
+  std::sort(chosen.begin(), chosen.end());
+  std::vector<Candidate> out;
+  for (std::size_t i : chosen) out.push_back(std::move(all[i]));
   return out;
 }
 
@@ -911,7 +1137,21 @@ GeneratedGraspSet generateGraspSet(const TriangleMesh& mesh, const std::string& 
       for (const auto& [len, v] : chords)
         if (std::abs(v.dot(axis)) < 0.1) across = len;
       // A wire, rim or edge: the part runs along `axis` (for pinches round it).
-      if (longest > 2.0 * site.width) site.tangent = axis;
+      if (longest > 2.0 * site.width) {
+        // Refined to 5 degrees: the longest chord within 15 degrees of the best of the six.
+        site.tangent = axis;
+        double best = longest;
+        for (int k = -3; k <= 3; ++k) {
+          if (k == 0) continue;
+          const Vector3d v = Eigen::AngleAxisd(k * 5 * kDeg, n) * axis;
+          const double f = traceInside(object, site.mid, v, diag),
+                       g = traceInside(object, site.mid, -v, diag);
+          if (f >= 0 && g >= 0 && f + g > best) {
+            best = f + g;
+            site.tangent = v;
+          }
+        }
+      }
       if (site.width >= kWrapMinDiameter_m && across > 0.65 * site.width && across < 1.35 * site.width && longest > 1.5 * site.width) {
         site.axis = axis;
         site.length = longest;
@@ -1016,7 +1256,37 @@ GeneratedGraspSet generateGraspSet(const TriangleMesh& mesh, const std::string& 
     const HandFrame& f = frames->at(h);
     std::vector<Candidate> pinches, wraps;
     for (const Site& s : sites) {
-      if (f.has_pinch && s.width <= kPinchMaxWidth_m) {
+      if (f.has_pinch && s.width <= kPinchMaxWidth_m && s.tangent.norm() > 0) {
+        // A thin elongated part (wire, rim, edge): the pads close across it from every side -
+        // the closing direction u turned about the part's direction in 30 degree steps, the
+        // part running between the pads (along the pinch frame's a x u), the hand on either side
+        // of it (a, -a). Kept where the chord along u through the part is thin enough to pinch
+        // and antipodal within the friction cone; the pads meet at its middle.
+        const Vector3d tangent = s.tangent.normalized();
+        for (int k = 0; k < 12; ++k) {
+          const Vector3d u = around(tangent, s.n, (k * 30 + (s.index % 2) * 15) * kDeg);
+          const double fwd = traceInside(object, s.mid, u, kPinchMaxWidth_m),
+                       back = traceInside(object, s.mid, -u, kPinchMaxWidth_m);
+          if (fwd < 0 || back < 0 || fwd + back > kPinchMaxWidth_m) continue;
+          const Vector3d end_u = s.mid + fwd * u, end_back = s.mid - back * u;
+          const Vector3d n1 = distanceGradient(object, end_u), n2 = distanceGradient(object, end_back);
+          if (n1.norm() < 0.5 || n2.norm() < 0.5 ||
+              -n1.normalized().dot(n2.normalized()) < std::cos(std::atan(options.friction)))
+            continue;
+          const Vector3d m = 0.5 * (end_u + end_back);
+          const auto ap = std::make_shared<PinchAperture>(
+              pinchAperture(*h, fwd + back - 2 * kContactResolution_m));
+          if (!ap->ok) continue;
+          for (double side : {1.0, -1.0}) {
+            const Vector3d a = side * tangent.cross(u).normalized();
+            const int rank = takeRank(*h, ap->fingers, aperturePose(*ap, m, u, a), bb.lo.z());
+            pinches.push_back(
+                {"pinch", {[=, t = tools(h)] { return makeAperturePinch(t, *ap, m, u, a); }}, rank});
+          }
+        }
+      } else if (f.has_pinch && s.width <= kPinchMaxWidth_m) {
+        // A thin part without a direction (a plate's edge, a small tab): as before version 4,
+        // 8 approaches 45 degrees apart round the chord, the pads closing along it.
         for (int k = 0; k < 8; ++k) {
           const Vector3d a = around(s.n, Vector3d::UnitZ(), (k * 45 + (s.index % 2) * 22.5) * kDeg);
           // Room for the hand behind the pads, along -a.
@@ -1025,7 +1295,9 @@ GeneratedGraspSet generateGraspSet(const TriangleMesh& mesh, const std::string& 
             continue;
           for (double flip : {1.0, -1.0}) {
             const Vector3d u = -flip * s.n;  // thumb -> index across the chord
-            pinches.push_back({"pinch", {[=, t = tools(h)] { return makePinch(t, s.mid, u, a); }}});
+            const int rank = takeRank(*h, h->hand.pinch, pinchPose(f, s.mid, u, a), bb.lo.z());
+            pinches.push_back(
+                {"pinch", {[=, t = tools(h)] { return makePinch(t, s.mid, u, a); }}, rank});
           }
         }
       }
@@ -1060,7 +1332,7 @@ GeneratedGraspSet generateGraspSet(const TriangleMesh& mesh, const std::string& 
         }
       }
     }
-    per_family.push_back(spreadSubset(std::move(pinches), kPinchBudget, rng));
+    per_family.push_back(rankedSubset(std::move(pinches), kPinchBudget, rng));
     per_family.push_back(spreadSubset(std::move(wraps), kWrapBudget, rng));
   }
   const bool two_hands = hands.size() >= 2;
@@ -1139,7 +1411,11 @@ GeneratedGraspSet generateGraspSet(const TriangleMesh& mesh, const std::string& 
       return;
     }
     const GraspQuality q = graspQuality(object, effectors, g, centroid, tol, options.friction);
-    if (q.resisted < options.min_resisted) {
+    // Pinches need twice the margin (version 4): two pads on a thin part touch it at a few
+    // points each, and where they resist only 3-5 directions the independent test's own contact
+    // sampling (tests/app/assets/generated_grasp_sets_test.cpp) found some resisting none.
+    const int min_resisted = c.family == "pinch" ? 2 * options.min_resisted : options.min_resisted;
+    if (q.resisted < min_resisted) {
       results[i].dropped = "quality";
       return;
     }

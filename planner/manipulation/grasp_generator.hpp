@@ -78,7 +78,7 @@ struct GeneratorEffector {
 // The generator's version: raised whenever a change makes it generate different sets from
 // the same input, so that sets cached from an older generator (app/auto_grasps.hpp) are not
 // used again.
-inline constexpr int kGraspGeneratorVersion = 3;
+inline constexpr int kGraspGeneratorVersion = 4;
 
 struct GraspGeneratorOptions {
   std::uint64_t seed = 1;            // surface sampling

@@ -11,6 +11,7 @@
 
 #include "app/plan_command.hpp"
 #include "app/plan_json.hpp"
+#include "tests/app/temp_cache_home.hpp"
 #include "tests/validation/plan_validator.hpp"
 
 namespace intent::app {
@@ -160,6 +161,44 @@ TEST(Scenario, GiveMugToRobot) {
   const planner::PlanEvent& last = planned.plan.events.back();
   EXPECT_EQ(last.kind, planner::PlanEvent::Kind::kRelease);
   EXPECT_EQ(planned.plan.mechanisms[last.arm.mechanism].name, "human");
+}
+
+// place_glasses with a generated grasp set (issues 14 and 15, "a scaled object can be planned
+// for: its grasp set is generated after scaling"): `grasps: auto`, the set made when the shot is
+// loaded (a fresh cache folder per test, so it is generated, not read back), for the seated
+// human's hands. It must plan, and the plan pass the independent validator (the glasses held
+// by a grasp of the generated set at every instant of the transfer, set down at the goal on the
+// table top). Before generator version 4 neither planned: "no feasible grasp at its start (31
+// grasps: 10 out of reach, 19 beyond joint limits)" at scale 1.2.
+void expectPlansWithGeneratedGrasps(const fs::path& script, double scale) {
+  const intent::testing::TempCacheHome home("intent-scenario-" + script.stem().string());
+  const PlannedShot planned = planAndValidate(script);
+  ASSERT_EQ(planned.loaded.objects.size(), 1u);
+  const LoadedObject& glasses = planned.loaded.objects[0];
+  EXPECT_EQ(glasses.grasps_from, "generated");
+  EXPECT_DOUBLE_EQ(glasses.grasps.made_for_scale, scale);
+  ASSERT_TRUE(planned.plan.status.ok()) << planned.plan.status.message;
+  EXPECT_GE(countKind(planned.plan, planner::SegmentKind::kTransfer), 1);
+  // The transfer is held by a grasp of the generated set (a pinch of one hand).
+  bool held = false;
+  for (const planner::PlanSegment& s : planned.plan.segments) {
+    if (s.kind != planner::SegmentKind::kTransfer) continue;
+    for (const planner::ObjectHold& h : s.holds) {
+      ASSERT_GE(h.grasp_id, 0);
+      ASSERT_LT(h.grasp_id, static_cast<int>(glasses.grasps.grasps.size()));
+      EXPECT_EQ(glasses.grasps.grasps[static_cast<size_t>(h.grasp_id)].family, "pinch");
+      held = held || !h.holders.empty();
+    }
+  }
+  EXPECT_TRUE(held);
+}
+
+TEST(Scenario, PlaceScaledGlassesWithGeneratedGrasps) {
+  expectPlansWithGeneratedGrasps(kData / "place_glasses_scaled_auto.yaml", 1.2);
+}
+
+TEST(Scenario, PlaceGlassesWithGeneratedGrasps) {
+  expectPlansWithGeneratedGrasps(kData / "place_glasses_auto.yaml", 1.0);
 }
 
 int objectIndex(const planner::ManipulationPlan& plan, const std::string& name) {
