@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <condition_variable>
+#include <cstdio>
 #include <deque>
 #include <exception>
-#include <cstdio>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -119,10 +119,10 @@ class FramePipeline {
                 const engine::Camera& camera, const std::vector<int>& frames)
       : frames_(frames), workers_(static_cast<size_t>(count)) {
     for (size_t k = 0; k < workers_.size(); ++k)
-      workers_[k].thread = std::thread([this, k, settings, &scene, &animation, light_bounds,
-                                        camera] {
-        run(workers_[k], k, settings, scene, animation, light_bounds, camera);
-      });
+      workers_[k].thread =
+          std::thread([this, k, settings, &scene, &animation, light_bounds, camera] {
+            run(workers_[k], k, settings, scene, animation, light_bounds, camera);
+          });
   }
   FramePipeline(const FramePipeline&) = delete;
   FramePipeline& operator=(const FramePipeline&) = delete;
@@ -307,7 +307,8 @@ RenderReport renderShot(const Shot& shot, const ShotScene& scene,
   const Eigen::AlignedBox3f shot_bounds = shotBounds(scene, animation);
   const float aspect = static_cast<float>(request.width) / static_cast<float>(request.height);
   const engine::Camera camera = shotCamera(shot, shot_bounds, aspect);
-  const int renderers = std::clamp(request.renderers, 1, std::max(1, static_cast<int>(to_draw.size())));
+  const int renderers =
+      std::clamp(request.renderers, 1, std::max(1, static_cast<int>(to_draw.size())));
   FramePipeline pipeline(renderers, settings, scene, animation, shot_bounds, camera, to_draw);
   pipeline.waitUntilReady();
 

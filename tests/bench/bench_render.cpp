@@ -157,9 +157,10 @@ void benchPlannedShot(const std::string& name, int width, int height, int render
     const ShotMotion motion = buildShotMotion(motion_request);
     const double prepare_s = seconds(start);
     if (!motion.plan.status.ok()) {
-      std::printf("{\"bench\":\"render\",\"case\":\"shot\",\"task\":\"%s\","
-                  "\"animation\":\"planned\",\"error\":\"no plan: %s\"}\n",
-                  name.c_str(), motion.plan.status.message.c_str());
+      std::printf(
+          "{\"bench\":\"render\",\"case\":\"shot\",\"task\":\"%s\","
+          "\"animation\":\"planned\",\"error\":\"no plan: %s\"}\n",
+          name.c_str(), motion.plan.status.message.c_str());
       return;
     }
     RenderRequest request;
@@ -256,8 +257,8 @@ void benchShot(double seconds_of_shot, int width, int height, bool blender, int 
         "\"prepare_s\":%.2f,\"fps\":%.2f,\"cpu_ms_per_frame\":%.1f,"
         "\"render_cpu_ms_per_frame\":%.1f,\"cores_used\":%.2f,\"cpu_bound_fps_2_cores\":%.1f,"
         "\"bytes\":%ju,\"load\":%.2f}\n",
-        c.name, c.video ? "mp4" : "png", width, height, seconds_of_shot, report.rendered,
-        renderers, total, prepare_s, report.rendered / total, 1e3 * cpu / report.rendered,
+        c.name, c.video ? "mp4" : "png", width, height, seconds_of_shot, report.rendered, renderers,
+        total, prepare_s, report.rendered / total, 1e3 * cpu / report.rendered,
         1e3 * render_cpu / report.rendered, render_cpu / render_s, 2.0 * report.rendered / cpu,
         bytes, loadAverage());
     std::fflush(stdout);
@@ -354,8 +355,7 @@ int main(int argc, char** argv) {
     }
   }
   if (planned) benchPlannedShot(planned_task, width, height, renderers);
-  if (shot_seconds > 0)
-    benchShot(shot_seconds, width, height, blender, blender_frames, renderers);
+  if (shot_seconds > 0) benchShot(shot_seconds, width, height, blender, blender_frames, renderers);
   if (only_shot) return 0;
   RenderSettings settings;
   settings.width = width;

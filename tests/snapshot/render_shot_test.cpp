@@ -184,7 +184,8 @@ TEST(RenderShotAnimated, AnyNumberOfRenderersGivesTheSameFrames) {
   ASSERT_EQ(RenderRequest{}.renderers, 2);
   for (const int renderers : {1, 3}) {
     const auto dir = freshDir("animated_renderers_" + std::to_string(renderers));
-    RenderRequest request = makeRequest(dir, renderers == 1 ? 1 : 3, renderers == 1 ? 0 : 9, 160, 90);
+    RenderRequest request =
+        makeRequest(dir, renderers == 1 ? 1 : 3, renderers == 1 ? 0 : 9, 160, 90);
     request.renderers = renderers;
     const RenderReport report =
         renderShot(glassesShot().shot, glassesShot().scene, glassesShot().animation, request);
