@@ -365,6 +365,36 @@ struct PinchAperture {
   bool ok = false;
 };
 
+// The closest points of segments [p1, q1] and [p2, q2] (Ericson, Real-Time Collision
+// Detection, 5.1.9).
+std::pair<Vector3d, Vector3d> closestOnSegments(const Vector3d& p1, const Vector3d& q1,
+                                                const Vector3d& p2, const Vector3d& q2) {
+  const Vector3d d1 = q1 - p1, d2 = q2 - p2, r = p1 - p2;
+  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
+  double s = 0, t = 0;
+  if (a <= 1e-18 && e <= 1e-18) return {p1, p2};
+  if (a <= 1e-18) {
+    t = std::clamp(f / e, 0.0, 1.0);
+  } else {
+    const double c = d1.dot(r);
+    if (e <= 1e-18) {
+      s = std::clamp(-c / a, 0.0, 1.0);
+    } else {
+      const double b = d1.dot(d2), denom = a * e - b * b;
+      s = denom > 1e-18 ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
+      t = (b * s + f) / e;
+      if (t < 0) {
+        t = 0;
+        s = std::clamp(-c / a, 0.0, 1.0);
+      } else if (t > 1) {
+        t = 1;
+        s = std::clamp((b - c) / a, 0.0, 1.0);
+      }
+    }
+  }
+  return {p1 + s * d1, p2 + t * d2};
+}
+
 PinchAperture pinchAperture(const GeneratorEffector& e, double gap) {
   const HandRoles& h = e.hand;
   const EffectorModel& model = e.model;
@@ -386,11 +416,24 @@ PinchAperture pinchAperture(const GeneratorEffector& e, double gap) {
     Vector3d index, thumb;
     double ri, rt;
   };
+  // The nearest points of the two pads (their capsules' axes), so that the part between the
+  // pads lies where they come closest, whether at the tips or along a phalanx.
+  const int il = model.find(index.links[2]), tl = model.find(thumb.links[2]);
   auto tips = [&](const EffectorPosture& p) {
     const auto world = poseEffector(model, p, Isometry3d::Identity());
-    const auto [i, ri] = linkTip(model, world, index.links[2]);
-    const auto [t, rt] = linkTip(model, world, thumb.links[2]);
-    return Tips{i, t, ri, rt};
+    Tips best{Vector3d::Zero(), Vector3d::Zero(), 0, 0};
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const Capsule& ci : model.links[static_cast<std::size_t>(il)].capsules)
+      for (const Capsule& ct : model.links[static_cast<std::size_t>(tl)].capsules) {
+        const auto [pi, pt] = closestOnSegments(world[il] * ci.a, world[il] * ci.b,
+                                                world[tl] * ct.a, world[tl] * ct.b);
+        const double d = (pi - pt).norm() - ci.radius_m - ct.radius_m;
+        if (d < nearest) {
+          nearest = d;
+          best = {pi, pt, ci.radius_m, ct.radius_m};
+        }
+      }
+    return best;
   };
   auto gapAt = [&](double s) {
     const Tips t = tips(posture(s));
@@ -1248,7 +1291,7 @@ GeneratedGraspSet generateGraspSet(const TriangleMesh& mesh, const std::string& 
   auto budget = [&](double n) {
     return static_cast<std::size_t>(std::max(1.0, std::round(n * options.budget_scale)));
   };
-  const std::size_t kPinchBudget = budget(110), kWrapBudget = budget(40),
+  const std::size_t kPinchBudget = budget(200), kWrapBudget = budget(40),
                     kGripperBudget = budget(110), kPalmBudget = budget(96),
                     kComboBudget = budget(60);
   std::vector<std::vector<Candidate>> per_family;

@@ -92,7 +92,7 @@ struct GraspGeneratorOptions {
   // issue asks for "some direction"; 3 keeps a margin, since a grasp that holds in one
   // direction only depends on how the normals at an edge are estimated.
   int min_resisted = 3;
-  // Candidates tried per effector and family: pinch 110, wrap 40, gripper 110, palm squeeze 96,
+  // Candidates tried per effector and family: pinch 200, wrap 40, gripper 110, palm squeeze 96,
   // hands and gripper 60, times this (fewer: faster, smaller sets).
   double budget_scale = 1.0;
 };
