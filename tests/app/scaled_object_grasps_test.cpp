@@ -7,8 +7,9 @@
 //   grasp passes the physical check (pads within 1 mm, nothing else deeper) on the scaled mesh
 //   the planner collides with, while on the unscaled mesh (a model 1/1.2 the size) most of them
 //   miss - the set is made after scaling, not scaled afterwards.
-// Planning it is not shown here: no generated glasses set plans place_glasses yet (see
-// docs/grasp-sets.md "From a task script").
+// Planning it is tested in tests/scenarios (Scenario.PlaceScaledGlassesWithGeneratedGrasps, label
+// scenario: it takes seconds): place_glasses at scale 1.2 with `grasps: auto` plans and passes
+// the independent validator.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
