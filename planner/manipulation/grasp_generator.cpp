@@ -395,14 +395,22 @@ std::pair<Vector3d, Vector3d> closestOnSegments(const Vector3d& p1, const Vector
   return {p1 + s * d1, p2 + t * d2};
 }
 
+// The opening makePinch starts from, per key (radians added to the pinch posture): index middle
+// and last joint, thumb base, middle and last joint.
+std::vector<std::pair<std::string, double>> pinchOpening(const HandRoles& h) {
+  return {{h.fingers[0].keys[1], -0.45},
+          {h.fingers[0].keys[2], -0.45},
+          {h.thumb.keys[0], -0.4},
+          {h.thumb.keys[1], -0.6},
+          {h.thumb.keys[2], -0.6}};
+}
+
 PinchAperture pinchAperture(const GeneratorEffector& e, double gap) {
   const HandRoles& h = e.hand;
   const EffectorModel& model = e.model;
   const auto& index = h.fingers[0];
   const auto& thumb = h.thumb;
-  const std::vector<std::pair<std::string, double>> opening = {
-      {index.keys[1], -0.45}, {index.keys[2], -0.45}, {thumb.keys[0], -0.4},
-      {thumb.keys[1], -0.6},  {thumb.keys[2], -0.6}};
+  const auto opening = pinchOpening(h);
   auto posture = [&](double s) {
     EffectorPosture p = zeroPosture(model);
     for (const auto& [k, v] : h.pinch) p[k] = v;
@@ -442,7 +450,8 @@ PinchAperture pinchAperture(const GeneratorEffector& e, double gap) {
   double lo = 0, hi = 2;  // up to twice makePinch's opening (clamped at the limits)
   if (gapAt(hi) < gap) return {};
   if (gapAt(lo) > gap) hi = lo;
-  for (int k = 0; k < 30 && hi > lo; ++k) (gapAt(0.5 * (lo + hi)) < gap ? lo : hi) = 0.5 * (lo + hi);
+  for (int k = 0; k < 30 && hi > lo; ++k)
+    (gapAt(0.5 * (lo + hi)) < gap ? lo : hi) = 0.5 * (lo + hi);
   PinchAperture out;
   out.fingers = posture(hi);
   const Tips t = tips(out.fingers);
@@ -498,13 +507,11 @@ std::optional<GraspEffector> makeAperturePinch(const Tools& t, const PinchApertu
   // closes back along the same line until it touches.
   const auto& index = h.fingers[0];
   const auto& thumb = h.thumb;
-  const std::vector<std::pair<std::string, double>> opening = {
-      {index.keys[1], -0.45}, {index.keys[2], -0.45}, {thumb.keys[0], -0.4},
-      {thumb.keys[1], -0.6},  {thumb.keys[2], -0.6}};
+  const auto opening = pinchOpening(h);
   std::vector<int> pads_moved = model.movedBy(index.keys[1]);
   for (int l : model.movedBy(thumb.keys[0])) pads_moved.push_back(l);
-  for (int step = 0; step < 40 && linksClearance(t.object, model, g.fingers,
-                                                 g.object_from_effector, pads_moved) < 0;
+  for (int step = 0; step < 40 && linksClearance(t.object, model, g.fingers, g.object_from_effector,
+                                                 pads_moved) < 0;
        ++step)
     for (const auto& [k, d] : opening) {
       const auto [lo, hi] = model.limits(k);
@@ -1312,7 +1319,8 @@ GeneratedGraspSet generateGraspSet(const TriangleMesh& mesh, const std::string& 
                        back = traceInside(object, s.mid, -u, kPinchMaxWidth_m);
           if (fwd < 0 || back < 0 || fwd + back > kPinchMaxWidth_m) continue;
           const Vector3d end_u = s.mid + fwd * u, end_back = s.mid - back * u;
-          const Vector3d n1 = distanceGradient(object, end_u), n2 = distanceGradient(object, end_back);
+          const Vector3d n1 = distanceGradient(object, end_u),
+                         n2 = distanceGradient(object, end_back);
           if (n1.norm() < 0.5 || n2.norm() < 0.5 ||
               -n1.normalized().dot(n2.normalized()) < std::cos(std::atan(options.friction)))
             continue;
@@ -1323,8 +1331,9 @@ GeneratedGraspSet generateGraspSet(const TriangleMesh& mesh, const std::string& 
           for (double side : {1.0, -1.0}) {
             const Vector3d a = side * tangent.cross(u).normalized();
             const int rank = takeRank(*h, ap->fingers, aperturePose(*ap, m, u, a), bb.lo.z());
-            pinches.push_back(
-                {"pinch", {[=, t = tools(h)] { return makeAperturePinch(t, *ap, m, u, a); }}, rank});
+            pinches.push_back({"pinch",
+                               {[=, t = tools(h)] { return makeAperturePinch(t, *ap, m, u, a); }},
+                               rank});
           }
         }
       } else if (f.has_pinch && s.width <= kPinchMaxWidth_m) {
