@@ -5,8 +5,8 @@
 //   case "encode":  one 1280x720 frame encoded by engine::encodePng fast ("spng_fast": now
 //                   libdeflate) and small (libspng level 6) and by stb_image_write (the peer);
 //   case "shot":    a whole shot end to end, as `intent render` does it: the glasses task
-//                   compiled and loaded, animated (the synthetic rehearsal motion until the
-//                   planner's motion is bound: "animation":"synthetic"), every frame rendered
+//                   compiled and loaded, animated by the synthetic rehearsal motion for S
+//                   seconds ("animation":"synthetic": a long shot), every frame rendered
 //                   and written - PNGs at preview and final quality, and an H.264 video -
 //                   with Blender (Debian, Workbench with shadows, under xvfb-run) rendering
 //                   the same shot exported by Intent's glTF writer (models, camera, animation)
