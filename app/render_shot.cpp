@@ -106,10 +106,11 @@ Eigen::AlignedBox3f instanceBounds(const engine::Model& model,
 
 // Draws the frames of a shot on `count` threads, each with its own engine::Renderer (its own GL
 // context, models and static layer): thread k draws the k-th, (k+count)-th, ... of `frames`, and
-// next() hands the images back in the order of `frames`. On llvmpipe one context's vertex work
-// and triangle set-up run on the thread that issues the draws while its rasteriser threads wait,
-// and its read-back waits for them: with two contexts one frame is set up while another
-// rasterises, so two cores are busy. Every frame's pixels depend only on the frame (the static
+// next() hands the images back in the order of `frames`. On llvmpipe a context's vertex work and
+// triangle set-up run on the thread that issues the draws, and its read-back waits for the
+// rasteriser threads (one set per screen, shared by every context): with two contexts one frame
+// is set up while another rasterises (docs/rendering.md has the measured split). Every frame's
+// pixels depend only on the frame (the static
 // layer is the same pixels as a full redraw; a frame range equals the same frames of a full
 // render), so the images are those of one renderer drawing every frame.
 class FramePipeline {
@@ -118,24 +119,21 @@ class FramePipeline {
                 const engine::Animation& animation, const Eigen::AlignedBox3f& light_bounds,
                 const engine::Camera& camera, const std::vector<int>& frames)
       : frames_(frames), workers_(static_cast<size_t>(count)) {
-    for (size_t k = 0; k < workers_.size(); ++k)
-      workers_[k].thread =
-          std::thread([this, k, settings, &scene, &animation, light_bounds, camera] {
-            run(workers_[k], k, settings, scene, animation, light_bounds, camera);
-          });
+    try {
+      for (size_t k = 0; k < workers_.size(); ++k)
+        workers_[k].thread =
+            std::thread([this, k, settings, &scene, &animation, light_bounds, camera] {
+              run(workers_[k], k, settings, scene, animation, light_bounds, camera);
+            });
+    } catch (...) {  // a thread that could not start: stop and join the ones that did
+      stopAndJoin();
+      throw;
+    }
   }
   FramePipeline(const FramePipeline&) = delete;
   FramePipeline& operator=(const FramePipeline&) = delete;
 
-  ~FramePipeline() {
-    {
-      std::lock_guard lock(mutex_);
-      stop_ = true;
-    }
-    changed_.notify_all();
-    for (Worker& w : workers_)
-      if (w.thread.joinable()) w.thread.join();
-  }
+  ~FramePipeline() { stopAndJoin(); }
 
   // Waits until every renderer is made and loaded; rethrows the first failure (engine::GpuError).
   void waitUntilReady() {
@@ -168,6 +166,16 @@ class FramePipeline {
     std::deque<engine::Image> done;  // drawn, not yet taken (at most kAhead)
   };
   static constexpr size_t kAhead = 2;
+
+  void stopAndJoin() {
+    {
+      std::lock_guard lock(mutex_);
+      stop_ = true;
+    }
+    changed_.notify_all();
+    for (Worker& w : workers_)
+      if (w.thread.joinable()) w.thread.join();
+  }
 
   void run(Worker& w, size_t k, const engine::RenderSettings& settings, const ShotScene& scene,
            const engine::Animation& animation, const Eigen::AlignedBox3f& light_bounds,
