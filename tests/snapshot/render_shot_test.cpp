@@ -10,10 +10,12 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 
 #include "app/synthetic_animation.hpp"
 #include "app/task_script.hpp"
+#include "engine/gpu/gl_error.hpp"
 #include "engine/media/contact_sheet.hpp"
 
 #include "engine/media/image.hpp"
@@ -195,6 +197,26 @@ TEST(RenderShotAnimated, AnyNumberOfRenderersGivesTheSameFrames) {
                 engine::readImage(framePath(fullRender(), f)).rgb)
           << renderers << " renderer(s), frame " << f;
   }
+}
+
+// A renderer that cannot be made (here: no such EGL platform) fails the render on its own
+// thread; the error reaches the caller as engine::GpuError before any file or folder exists.
+TEST(RenderShotAnimated, ContextFailureOnARendererThreadWritesNothing) {
+  const auto dir = freshDir("animated_no_context");
+  RenderRequest request = makeRequest(dir / "frames", 1, 0, 160, 90);
+  request.video = dir / "shot.mp4";
+  ASSERT_EQ(request.renderers, 2);
+  const char* before = std::getenv("INTENT_EGL_PLATFORM");
+  const std::string saved = before ? before : "";
+  ::setenv("INTENT_EGL_PLATFORM", "no-such-platform", 1);
+  EXPECT_THROW(
+      renderShot(glassesShot().shot, glassesShot().scene, glassesShot().animation, request),
+      engine::GpuError);
+  if (before)
+    ::setenv("INTENT_EGL_PLATFORM", saved.c_str(), 1);
+  else
+    ::unsetenv("INTENT_EGL_PLATFORM");
+  EXPECT_FALSE(std::filesystem::exists(dir));
 }
 
 TEST(RenderShotAnimated, RangeOutsideTheShotIsRefused) {
