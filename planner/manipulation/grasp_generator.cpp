@@ -493,6 +493,19 @@ std::optional<GraspEffector> makeAperturePinch(const Tools& t, const PinchApertu
   g.posture = "pinch";
   g.fingers = ap.fingers;
   g.object_from_effector = aperturePose(ap, m, u, a);
+  // The links no finger moves (the palm) stay where they are: in the object, there is no room
+  // (the check at the end would fail the same way; this only skips the work before it).
+  std::vector<int> fixed;
+  for (int i : allLinks(model)) {
+    bool moved = false;
+    for (const auto* c : {&h.thumb, &h.fingers[0]})
+      for (int l : model.movedBy(c->keys[0])) moved = moved || l == i;
+    for (std::size_t f = 1; f < h.fingers.size(); ++f)
+      for (int l : model.movedBy(h.fingers[f].keys[0])) moved = moved || l == i;
+    if (!moved) fixed.push_back(i);
+  }
+  if (linksClearance(t.object, model, g.fingers, g.object_from_effector, fixed) < 0)
+    return std::nullopt;
   for (std::size_t f = 1; f < h.fingers.size(); ++f)
     for (auto it = h.fingers[f].keys.rbegin(); it != h.fingers[f].keys.rend(); ++it) {
       const std::string& k = *it;
