@@ -4,6 +4,8 @@
 #include <cctype>
 #include <cmath>
 
+#include "planner/kinematics/hand_model.hpp"
+
 namespace intent::planner {
 namespace {
 
@@ -12,20 +14,22 @@ std::string lower(std::string s) {
   return s;
 }
 
-// The variable among `variables` whose joint is named `key`, or ends with it (the grasp files'
-// side-less keys: "indexProximal" names "rightIndexProximal"), case-insensitively; -1 if none.
-int fingerVariable(const KinematicTree& tree, const std::vector<int>& variables,
-                   const std::string& key) {
-  const std::string k = lower(key);
-  int suffix_match = -1;
-  for (int i = 0; i < static_cast<int>(variables.size()); ++i) {
-    const std::string name = lower(tree.joint(tree.jointOfVariable(variables[i])).name);
-    if (name == k) return i;
-    if (name.size() > k.size() && name.compare(name.size() - k.size(), k.size(), k) == 0 &&
-        suffix_match < 0)
-      suffix_match = i;
+// The finger variable (an index into `variables`) a grasp file's finger key drives, or -1.
+// Human hands: the keys are the hand's posture keys ("thumbMetacarpal", "indexSpread", ...,
+// HandModel::postureKeys) and a hand's 19 variables come in that order (HumanBody::
+// handVariables). Joint names cannot be matched there: a finger joint is named after its bone
+// and DOF ("leftIndexProximalFlexion" is driven by "indexProximal", "leftIndexProximalSpread"
+// by "indexSpread"). Robots: the URDF joint named `key` ("finger1_joint"), case-insensitively.
+int fingerVariable(const ActorModel& actor, const KinematicTree& tree,
+                   const std::vector<int>& variables, const std::string& key) {
+  if (actor.human) {
+    const int k = HandModel::postureIndex(key);
+    return k >= 0 && k < static_cast<int>(variables.size()) ? k : -1;
   }
-  return suffix_match;
+  const std::string k = lower(key);
+  for (int i = 0; i < static_cast<int>(variables.size()); ++i)
+    if (lower(tree.joint(tree.jointOfVariable(variables[i])).name) == k) return i;
+  return -1;
 }
 
 const KinematicTree& treeOf(const ActorModel& actor) {
@@ -97,8 +101,13 @@ GraspAssigner::GraspAssigner(const ManipulationScene& scene, std::vector<bool> u
         for (std::size_t k = 0; k < arm.finger_variables.size(); ++k)
           values[k] = actor.rest_q[arm.finger_variables[k]];
         for (const auto& [key, value] : effector.fingers) {
-          const int k = fingerVariable(treeOf(actor), arm.finger_variables, key);
-          if (k >= 0) values[k] = value;
+          const int k = fingerVariable(actor, treeOf(actor), arm.finger_variables, key);
+          if (k < 0) continue;
+          // Grasp files round angles (80 degrees is written 1.3963 > 1.396263): the value goes
+          // to the joint's limit when it lies just past it (app/ checks files with a slack).
+          const KinematicTree& tree = treeOf(actor);
+          const JointSpec& joint = tree.joint(tree.jointOfVariable(arm.finger_variables[k]));
+          values[k] = std::clamp(value, joint.lower, joint.upper);
         }
         fingers_[g][e][a] = values;
         if (arm.available && arm.effector == effector.effector && (usable.empty() || usable[a]))
@@ -121,10 +130,17 @@ Status GraspAssigner::solveArm(int scene_arm, int grasp, int effector,
                                const Eigen::Isometry3d& world_from_object,
                                const Eigen::VectorXd& reference,
                                std::vector<Eigen::VectorXd>& solutions) const {
+  return solveEffector(scene_arm, effectorTarget(grasp, effector, world_from_object),
+                       world_from_object, reference, solutions);
+}
+
+Status GraspAssigner::solveEffector(int scene_arm, const Eigen::Isometry3d& target,
+                                    const Eigen::Isometry3d& world_from_object,
+                                    const Eigen::VectorXd& reference,
+                                    std::vector<Eigen::VectorXd>& solutions) const {
   solutions.clear();
   const SceneArm& arm = scene_.arms()[scene_arm];
   const ActorModel& actor = scene_.problem().actors[arm.mechanism];
-  const Eigen::Isometry3d target = effectorTarget(grasp, effector, world_from_object);
   if (arm.human_ik) {
     // The arm's IK works in the torso frame, which the swivel turns.
     Eigen::VectorXd q = actor.rest_q;

@@ -81,6 +81,12 @@ class GraspAssigner {
   Status solveArm(int scene_arm, int grasp, int effector,
                   const Eigen::Isometry3d& world_from_object, const Eigen::VectorXd& reference,
                   std::vector<Eigen::VectorXd>& solutions) const;
+  // The same for any effector pose: `scene_arm`'s effector at `target` (world), the swivel
+  // chair turned as it is for the object at X (a pre-grasp pose near a grasp's).
+  Status solveEffector(int scene_arm, const Eigen::Isometry3d& target,
+                       const Eigen::Isometry3d& world_from_object,
+                       const Eigen::VectorXd& reference,
+                       std::vector<Eigen::VectorXd>& solutions) const;
 
   // Every feasible assignment at X, in grasp, arm and posture order. Counts reasons when
   // `counts` is given (then collisions are attributed to the bodies touched, which costs a

@@ -11,6 +11,7 @@
 #include <set>
 
 #include "planner/collision/arm_joint_space.hpp"
+#include "planner/kinematics/hand_model.hpp"
 #include "planner/common/random.hpp"
 #include "planner/manipulation/joint_subset_space.hpp"
 #include "planner/search/path_smoother.hpp"
@@ -72,7 +73,9 @@ class TaskPlanner {
         run_start_(deadline_start),
         scene_(problem, goal_.object, state, settings.swivel),
         assigner_(scene_),
-        context_(scene_.world()) {}
+        context_(scene_.world()),
+        open_fingers_(openFingers(scene_)),
+        finger_groups_(fingerGroups(scene_)) {}
 
   Status plan(std::vector<Piece>& pieces) {
     const ObjectModel& object = problem_.objects[goal_.object];
@@ -580,8 +583,15 @@ class TaskPlanner {
       path = {problem.start, problem.goal};
     } else {
       RrtConnectPlanner rrt;
-      const PlannerResult result = rrt.solve(
-          problem, TerminationCondition{settings_.transit_time_s, settings_.transit_iterations});
+      // No transit outlasts the planner's time limit.
+      const double left_s = settings_.time_limit_s - seconds(run_start_);
+      if (left_s <= 0) {
+        stats_.transit_s += seconds(t0);
+        return std::nullopt;
+      }
+      const PlannerResult result =
+          rrt.solve(problem, TerminationCondition{std::min(settings_.transit_time_s, left_s),
+                                                  settings_.transit_iterations});
       stats_.collision_checks += result.stats.collision_checks;
       if (!result.status.ok()) {
         stats_.transit_s += seconds(t0);
@@ -612,6 +622,267 @@ class TaskPlanner {
     for (int v : arm.arm_variables) c.push_back({arm.mechanism, v});
     for (int v : arm.finger_variables) c.push_back({arm.mechanism, v});
     return c;
+  }
+
+  // ---- Pre-grasps (docs/manipulation.md "Pre-grasps") ----
+  // Per scene arm, the value each finger variable opens to (NaN: it keeps its grasp value). A
+  // human finger opens by straightening (flexion 0; the relaxed rest hand is more flexed than
+  // some pinches); its spread and the thumb's opposition
+  // only swing it sideways, which can carry it through the object, so they keep theirs. A
+  // robot finger opens to whichever joint limit takes its body farther from the tool's Z axis
+  // (the grasp generator's rule, docs/grasp-sets.md).
+  static std::vector<Eigen::VectorXd> openFingers(const ManipulationScene& scene) {
+    std::vector<Eigen::VectorXd> out;
+    for (const SceneArm& arm : scene.arms()) {
+      const ActorModel& actor = scene.problem().actors[arm.mechanism];
+      const KinematicTree& tree = actor.human ? actor.human->tree() : *actor.robot_tree;
+      Eigen::VectorXd open(arm.finger_variables.size());
+      for (std::size_t k = 0; k < arm.finger_variables.size(); ++k) {
+        const int v = arm.finger_variables[k];
+        open[k] = actor.rest_q[v];
+        const JointSpec& joint = tree.joint(tree.jointOfVariable(v));
+        if (actor.human) {
+          const std::string& key = HandModel::postureKeys()[k % HandModel::kDof];
+          open[k] = key == "thumbMetacarpal" || key.find("Spread") != std::string::npos
+                        ? std::numeric_limits<double>::quiet_NaN()
+                        : std::clamp(0.0, joint.lower, joint.upper);  // straight
+          continue;
+        }
+        Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+        int count = 0;
+        for (const LinkGeometrySpec& g : actor.links)
+          if (g.link == joint.child_link)
+            for (const Eigen::Vector3d& p : g.mesh.vertices) {
+              centroid += g.link_from_mesh * p;
+              ++count;
+            }
+        if (count == 0) continue;  // nothing to move away: open = rest
+        centroid /= count;
+        auto offAxis = [&](double value) {
+          Eigen::VectorXd q = actor.rest_q;
+          q[v] = value;
+          const Eigen::Vector3d p =
+              scene.linkPose(arm.mechanism, q, arm.effector_link).inverse() *
+              (scene.linkPose(arm.mechanism, q, joint.child_link) * centroid);
+          return std::hypot(p.x(), p.y());
+        };
+        open[k] = offAxis(joint.lower) > offAxis(joint.upper) ? joint.lower : joint.upper;
+      }
+      out.push_back(open);
+    }
+    return out;
+  }
+
+  // Per scene arm, its fingers: the finger variables (indices into finger_variables) that
+  // move one finger. A human hand's five by posture key ("index..." is the index), a robot's
+  // one per joint.
+  static std::vector<std::vector<std::vector<int>>> fingerGroups(const ManipulationScene& scene) {
+    std::vector<std::vector<std::vector<int>>> out;
+    for (const SceneArm& arm : scene.arms()) {
+      const bool human = scene.problem().actors[arm.mechanism].human != nullptr;
+      std::map<std::string, std::vector<int>> by_finger;
+      std::vector<std::string> order;
+      for (int k = 0; k < static_cast<int>(arm.finger_variables.size()); ++k) {
+        std::string finger = std::to_string(k);
+        if (human) {
+          const std::string& key = HandModel::postureKeys()[k % HandModel::kDof];
+          finger = key.substr(0, key.find_first_of("ABCDEFGHIJKLMNOPQRSTUVWXYZ"));
+        }
+        if (!by_finger.count(finger)) order.push_back(finger);
+        by_finger[finger].push_back(k);
+      }
+      std::vector<std::vector<int>> groups;
+      for (const std::string& f : order) groups.push_back(by_finger[f]);
+      out.push_back(groups);
+    }
+    return out;
+  }
+
+  // The finger coordinates of arm a, and its arm coordinates.
+  std::vector<JointRef> fingerCoordinates(int a) const {
+    const SceneArm& arm = scene_.arms()[a];
+    std::vector<JointRef> c;
+    for (int v : arm.finger_variables) c.push_back({arm.mechanism, v});
+    return c;
+  }
+  std::vector<JointRef> armOnlyCoordinates(int a) const {
+    const SceneArm& arm = scene_.arms()[a];
+    std::vector<JointRef> c;
+    for (int v : arm.arm_variables) c.push_back({arm.mechanism, v});
+    return c;
+  }
+
+  // Whether the straight motion qa -> qb of `coordinates` (nothing else moves) is valid.
+  bool straightMotion(const Config& qa, const Config& qb, const Eigen::Isometry3d& x,
+                      const std::vector<JointRef>& coordinates, const AllowedContacts& allowed) {
+    WorldState base = scene_.worldState(qa, x);
+    base.allowed = allowed;
+    JointSubsetSpace space(scene_.world(), coordinates, base);
+    MotionValidator validator(space, settings_.validator);
+    const Eigen::VectorXd a = space.project(base), b = space.project(scene_.worldState(qb, x));
+    return a == b || validator.checkMotion(context_, a, b);
+  }
+
+  // How arm a leaves the grasp it has in s (object at x), as waypoints from the grasp: the
+  // fingers open where the hand is (each finger the widest of kOpenings whose finger-only
+  // motion is valid), then the open hand backs straight away from the object along the first retreat that is
+  // valid - up and towards the arm's base, up, towards the base, away from the object's origin,
+  // kRetreats_m far (IK for the backed-off hand; its joints may not move more than
+  // kRetreatJump_rad). Read backwards it is how a hand arrives at a grasp: a straight
+  // approach with the hand pre-shaped, then the fingers close. Ends where it could get to: a
+  // hand that cannot back away travels from its opened grasp posture.
+  static constexpr double kOpenings[] = {1.0, 0.6, 0.3};
+  static constexpr double kRetreats_m[] = {0.06, 0.03};
+  static constexpr double kRetreatJump_rad = 0.6;
+  std::vector<Config> leaveGrasp(int a, const HoldState& s, const Eigen::Isometry3d& x,
+                                 const AllowedContacts& allowed) {
+    const SceneArm& arm = scene_.arms()[a];
+    const int m = arm.mechanism;
+    std::vector<Config> out{configOf(s, x)};
+    // Each finger opens as far as it can on its own (the fingers of a hand are not checked
+    // against each other, so their motions are independent): where the object lies on a
+    // table, the index that pinches it cannot straighten into the table top while the thumb
+    // opens fully.
+    Config open = out.front();
+    for (const std::vector<int>& finger : finger_groups_[a]) {
+      for (double opening : kOpenings) {
+        Config trial = open;
+        bool moves = false;
+        for (int k : finger) {
+          const double target = open_fingers_[a][k];
+          if (std::isnan(target)) continue;
+          double& value = trial[m][arm.finger_variables[k]];
+          moves = moves || std::abs(target - value) > 1e-9;
+          value += opening * (target - value);
+        }
+        if (!moves) break;
+        if (straightMotion(open, trial, x, fingerCoordinates(a), allowed)) {
+          open = trial;
+          break;
+        }
+      }
+    }
+    if (straightMotion(out.front(), open, x, fingerCoordinates(a), allowed) &&
+        !(open == out.front()))
+      out.push_back(open);
+    const Eigen::Isometry3d target = assigner_.effectorTarget(s[a].grasp, s[a].effector, x);
+    const Eigen::Vector3d hand = target.translation();
+    const ActorModel& actor = scene_.problem().actors[m];
+    const KinematicTree& tree = actor.human ? actor.human->tree() : *actor.robot_tree;
+    const int base_link = tree.joint(tree.jointOfVariable(arm.arm_variables.front())).parent_link;
+    const Eigen::Vector3d base = scene_.linkPose(m, out.front()[m], base_link).translation();
+    auto withinLimits = [&](const Eigen::VectorXd& q) {
+      for (std::size_t k = 0; k < arm.arm_variables.size(); ++k) {
+        const JointSpec& j = tree.joint(tree.jointOfVariable(arm.arm_variables[k]));
+        if (q[k] < j.lower - 1e-9 || q[k] > j.upper + 1e-9) return false;
+      }
+      return true;
+    };
+    Eigen::Vector3d back = base - hand;
+    back.z() = 0;
+    back = back.norm() > 1e-9 ? back.normalized() : Eigen::Vector3d::Zero();
+    Eigen::Vector3d away = hand - x.translation();
+    away = away.norm() > 1e-9 ? away.normalized() : Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d directions[] = {(up + back).normalized(), up, back, away};
+    std::vector<Eigen::VectorXd> solutions;
+    for (double distance : kRetreats_m)
+      for (const Eigen::Vector3d& d : directions) {
+        if (d.squaredNorm() < 0.5) continue;
+        Eigen::Isometry3d backed = target;
+        backed.translation() += distance * d;
+        ++stats_.ik_calls;
+        if (!assigner_.solveEffector(a, backed, x, s[a].arm_q, solutions).ok() ||
+            solutions.empty())
+          continue;
+        const Eigen::VectorXd& q = solutions.front();
+        if ((q - s[a].arm_q).cwiseAbs().maxCoeff() > kRetreatJump_rad) continue;
+        if (!withinLimits(q)) continue;
+        Config retreat = out.back();
+        for (std::size_t k = 0; k < arm.arm_variables.size(); ++k)
+          retreat[m][arm.arm_variables[k]] = q[k];
+        if (straightMotion(out.back(), retreat, x, armOnlyCoordinates(a), allowed)) {
+          out.push_back(retreat);
+          return out;
+        }
+      }
+    ++stats_.pregrasp_fallbacks;
+    return out;
+  }
+
+  // Arm a's part of a regrasp: from holding sa to holding sb (they differ in arm a only), the
+  // object at x. Leaving a grasp and arriving at one go through their pre-grasps (leaveGrasp),
+  // and a transit joins the two.
+  std::optional<std::vector<Config>> armChange(int a, const HoldState& sa, const HoldState& sb,
+                                               const Eigen::Isometry3d& x,
+                                               const AllowedContacts& allowed) {
+    std::vector<Config> head{configOf(sa, x)}, tail{configOf(sb, x)};
+    if (sa[a].grasp >= 0) head = leaveGrasp(a, sa, x, allowed);
+    if (sb[a].grasp >= 0) {
+      tail = leaveGrasp(a, sb, x, allowed);
+      std::reverse(tail.begin(), tail.end());
+    }
+    // The arm's path is searched in its joints alone (7 for a human arm, not 7 + 19 with the
+    // fingers), with the leaving hand shape. The fingers then change to the arriving shape
+    // along that path (in step with the arm's joint travel), else where the arm arrives, else
+    // where it leaves (the arm still: timing gives that its own time); each way re-validated.
+    // Only where none is valid does the search run in arm and finger joints together.
+    const Config& from = head.back();
+    const Config& to = tail.front();
+    const std::vector<JointRef> fingers = fingerCoordinates(a), coordinates = armCoordinates(a);
+    std::vector<Config> out = head;
+    auto push = [&](const Config& q) {
+      bool same = true;
+      for (std::size_t m = 0; m < q.size() && same; ++m) same = q[m] == out.back()[m];
+      if (!same) out.push_back(q);
+    };
+    auto append = [&](const std::vector<Config>& path) {
+      for (std::size_t i = 1; i < path.size(); ++i) push(path[i]);
+    };
+    auto valid = [&](const std::vector<Config>& path) {
+      for (std::size_t i = 1; i < path.size(); ++i)
+        if (!straightMotion(path[i - 1], path[i], x, coordinates, allowed)) return false;
+      return true;
+    };
+    auto withShape = [&](Config q, const Config& shape, double f) {
+      for (const JointRef& c : fingers)
+        q[c.arm][c.variable] += f * (shape[c.arm][c.variable] - q[c.arm][c.variable]);
+      return q;
+    };
+    Config goal = withShape(to, from, 1.0);  // the arriving arm posture, the leaving shape
+    if (auto arm_path = transit(from, goal, x, armOnlyCoordinates(a), allowed)) {
+      const SceneArm& arm = scene_.arms()[a];
+      std::vector<double> travel{0.0};
+      for (std::size_t i = 1; i < arm_path->size(); ++i) {
+        double d = 0;
+        for (int v : arm.arm_variables)
+          d += std::abs((*arm_path)[i][arm.mechanism][v] - (*arm_path)[i - 1][arm.mechanism][v]);
+        travel.push_back(travel.back() + d);
+      }
+      std::vector<Config> blended, arrive_shape;
+      for (std::size_t i = 0; i < arm_path->size(); ++i) {
+        const double f = travel.back() > 0 ? travel[i] / travel.back() : 1.0;
+        blended.push_back(withShape((*arm_path)[i], to, f));
+        arrive_shape.push_back(withShape((*arm_path)[i], to, 1.0));
+      }
+      std::vector<Config> candidates[3];
+      candidates[0] = blended;
+      candidates[1] = *arm_path;
+      candidates[1].push_back(to);
+      candidates[2] = {from};
+      candidates[2].insert(candidates[2].end(), arrive_shape.begin(), arrive_shape.end());
+      for (int c = 0; c < 3; ++c) {
+        if (!valid(candidates[c])) continue;
+        append(candidates[c]);
+        append(tail);
+        return out;
+      }
+    }
+    auto middle = transit(from, to, x, coordinates, allowed);
+    if (!middle) return std::nullopt;
+    append(*middle);
+    append(tail);
+    return out;
   }
 
   // ---- Regrasp: breadth-first over single-arm changes ----
@@ -748,8 +1019,7 @@ class TaskPlanner {
         if (it == planned.end()) {
           std::vector<int> touching = attached(sa);
           for (int b : attached(sb)) touching.push_back(b);
-          auto path = transit(configOf(sa, x), configOf(sb, x), x, armCoordinates(a),
-                              scene_.allowedFor(touching, support));
+          auto path = armChange(a, sa, sb, x, scene_.allowedFor(touching, support));
           if (!path) {
             failed.insert(edge);
             ok = false;
@@ -1085,6 +1355,8 @@ class TaskPlanner {
   ManipulationScene scene_;
   GraspAssigner assigner_;
   CollisionContext context_;
+  std::vector<Eigen::VectorXd> open_fingers_;  // per scene arm (openFingers)
+  std::vector<std::vector<std::vector<int>>> finger_groups_;  // per scene arm (fingerGroups)
   Eigen::Isometry3d X0_ = Eigen::Isometry3d::Identity();
   BodyId support0_ = -1, goal_support_ = -1;
   bool held_ = false;

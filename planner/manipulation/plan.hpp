@@ -111,6 +111,7 @@ struct PlanStats {
   std::int64_t ik_calls = 0;          // IK solves
   int layers = 0;                     // transfer layers over all tasks
   std::int64_t transit_plans = 0;     // transit paths planned (cache misses)
+  std::int64_t pregrasp_fallbacks = 0;  // grasps left or reached without backing away
 };
 
 // The whole plan of a shot.

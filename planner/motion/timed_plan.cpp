@@ -150,6 +150,37 @@ void TimedPlan::timeSegment(int index, const TimingSettings& settings,
   for (size_t m = 0; m < mechanisms; ++m)
     if (moves[m] && plan_.mechanisms[m].kind == MechanismKind::kRobot) robot_moves = true;
 
+  // Pieces in which only fingers move (fingers on the path, SegmentTiming::fingers_on_path).
+  std::vector<char> finger_only(static_cast<size_t>(std::max(pieces, 0)), 0);
+  for (int p = 0; p < pieces; ++p) {
+    const PlanWaypoint& w0 = path[static_cast<size_t>(p)];
+    const PlanWaypoint& w1 = path[static_cast<size_t>(p) + 1];
+    bool fingers = false, other = false;
+    for (size_t m = 0; m < mechanisms; ++m) {
+      const Eigen::VectorXd dq = w1.mechanism_q[m] - w0.mechanism_q[m];
+      for (Eigen::Index v = 0; v < dq.size(); ++v)
+        if (std::abs(dq[v]) > kStill)
+          (finger_variable_[m][static_cast<size_t>(v)] ? fingers : other) = true;
+    }
+    for (size_t o = 0; o < w0.world_from_object.size() && !other; ++o)
+      other = !w0.world_from_object[o].isApprox(w1.world_from_object[o], 1e-12);
+    finger_only[static_cast<size_t>(p)] = fingers && !other;
+    timing.fingers_on_path = timing.fingers_on_path || (fingers && !other);
+  }
+  if (timing.fingers_on_path) {
+    while (timing.lead < pieces && finger_only[static_cast<size_t>(timing.lead)]) ++timing.lead;
+    while (timing.trail < pieces - timing.lead &&
+           finger_only[static_cast<size_t>(pieces - 1 - timing.trail)])
+      ++timing.trail;
+  }
+  // Whether variable v of mechanism m counts in piece p's metric and robot profile: the
+  // non-finger ones, and the fingers of a finger-only piece between arm motions.
+  auto counts = [&](size_t m, Eigen::Index v, int p) {
+    return !finger_variable_[m][static_cast<size_t>(v)] ||
+           (timing.fingers_on_path && finger_only[static_cast<size_t>(p)] && p >= timing.lead &&
+            p < pieces - timing.trail);
+  };
+
   // The hand-travel table along the polyline: per step, the travel of every human hand.
   std::vector<std::pair<int, int>> human_arms;  // (mechanism, arm)
   for (size_t m = 0; m < mechanisms; ++m)
@@ -193,7 +224,7 @@ void TimedPlan::timeSegment(int index, const TimingSettings& settings,
                                     path[static_cast<size_t>(p)].mechanism_q[m]) /
                                    steps;
         for (Eigen::Index v = 0; v < dq.size(); ++v)
-          if (!finger_variable_[m][static_cast<size_t>(v)]) joint += dq[v] * dq[v];
+          if (counts(m, v, p)) joint += dq[v] * dq[v];
       }
       step_hand.push_back(std::move(travel));
       step_joint.push_back(std::sqrt(joint));
@@ -251,8 +282,9 @@ void TimedPlan::timeSegment(int index, const TimingSettings& settings,
         const KinematicTree& tree = *kinematics_[m].tree;
         const Eigen::VectorXd d = path[static_cast<size_t>(p) + 1].mechanism_q[m] -
                                   path[static_cast<size_t>(p)].mechanism_q[m];
+        const bool phase = timing.fingers_on_path && (p < timing.lead || p >= pieces - timing.trail);
         for (Eigen::Index v = 0; v < d.size(); ++v) {
-          if (finger_variable_[m][static_cast<size_t>(v)]) continue;
+          if (phase || !counts(m, v, p)) continue;  // lead and trail pieces: pre_s, post_s
           dq.push_back(d[v]);
           vmax.push_back(tree.velocityLimits()[v]);
           amax.push_back(tree.accelerationLimits()[v]);
@@ -275,9 +307,32 @@ void TimedPlan::timeSegment(int index, const TimingSettings& settings,
     timing.move_s = timing.table_metric.back() > 0 ? human_s : 0.0;
   }
 
+  // Fingers on the path: the leading finger pieces take pre_s (at least finger_open_s), the
+  // trailing ones post_s (at least finger_close_s), a gripper no faster than its limits.
+  if (timing.fingers_on_path) {
+    auto phase_s = [&](int first, int count, double at_least) {
+      double fastest = 0;
+      for (size_t m = 0; m < mechanisms; ++m) {
+        const KinematicTree& tree = *kinematics_[m].tree;
+        for (const PlanArm& arm : plan_.mechanisms[m].arms)
+          for (int v : arm.finger_variables) {
+            const double d = std::abs(path[static_cast<size_t>(first + count)].mechanism_q[m][v] -
+                                      path[static_cast<size_t>(first)].mechanism_q[m][v]);
+            if (d <= kStill) continue;
+            if (plan_.mechanisms[m].kind == MechanismKind::kRobot)
+              fastest = std::max(fastest, minimumJerkDuration(d, tree.velocityLimits()[v],
+                                                              tree.accelerationLimits()[v]));
+          }
+      }
+      return std::max(at_least, fastest);
+    };
+    if (timing.lead > 0) timing.pre_s = phase_s(0, timing.lead, settings.finger_open_s);
+    if (timing.trail > 0)
+      timing.post_s = phase_s(pieces - timing.trail, timing.trail, settings.finger_close_s);
+  }
   // Fingers: close after arriving (grasp at this segment's end), open before leaving (release
   // at the previous segment's end), else change during the first part of the move.
-  for (size_t m = 0; m < mechanisms; ++m) {
+  for (size_t m = 0; m < mechanisms && !timing.fingers_on_path; ++m) {
     const KinematicTree& tree = *kinematics_[m].tree;
     for (size_t a = 0; a < plan_.mechanisms[m].arms.size(); ++a) {
       const PlanArm& arm = plan_.mechanisms[m].arms[a];
@@ -401,23 +456,41 @@ PlanWaypoint TimedPlan::at(double t) const {
   const std::vector<PlanWaypoint>& path = plan_.segments[s].path;
   const double local = t - timing.start_s;
   const double move_t = local - timing.pre_s;
-  PlanWaypoint out =
-      onPolyline(static_cast<int>(s), progressAt(timing, static_cast<int>(s), move_t));
-
-  // Fingers: every arm's fingers hold the path's first value until their schedule starts, so
-  // the hand arrives as it left; scheduled ones change on a minimum-jerk clock of their own.
-  for (size_t m = 0; m < out.mechanism_q.size(); ++m)
-    for (size_t a = 0; a < plan_.mechanisms[m].arms.size(); ++a) {
-      double f = 0;
-      for (const FingerSchedule& schedule : timing.fingers)
-        if (schedule.mechanism == static_cast<int>(m) && schedule.arm == static_cast<int>(a))
-          f = schedule.duration_s > 0
-                  ? minimumJerk((local - schedule.start_s) / schedule.duration_s)
-                  : (local >= schedule.start_s ? 1.0 : 0.0);
-      for (int v : plan_.mechanisms[m].arms[a].finger_variables)
-        out.mechanism_q[m][v] =
-            (1 - f) * path.front().mechanism_q[m][v] + f * path.back().mechanism_q[m][v];
-    }
+  PlanWaypoint out;
+  if (timing.fingers_on_path) {
+    // Fingers on the path: lead pieces in pre_s, the move, trail pieces in post_s; every
+    // variable (fingers too) on the polyline.
+    const int pieces = static_cast<int>(path.size()) - 1;
+    double u;
+    if (local < timing.pre_s)
+      u = timing.lead * minimumJerk(local / timing.pre_s);
+    else if (move_t < timing.move_s)
+      u = std::clamp(progressAt(timing, static_cast<int>(s), move_t),
+                     static_cast<double>(timing.lead),
+                     static_cast<double>(pieces - timing.trail));
+    else if (timing.post_s > 0)
+      u = (pieces - timing.trail) +
+          timing.trail * minimumJerk((move_t - timing.move_s) / timing.post_s);
+    else
+      u = pieces;
+    out = onPolyline(static_cast<int>(s), u);
+  } else {
+    out = onPolyline(static_cast<int>(s), progressAt(timing, static_cast<int>(s), move_t));
+    // Fingers: every arm's fingers hold the path's first value until their schedule starts, so
+    // the hand arrives as it left; scheduled ones change on a minimum-jerk clock of their own.
+    for (size_t m = 0; m < out.mechanism_q.size(); ++m)
+      for (size_t a = 0; a < plan_.mechanisms[m].arms.size(); ++a) {
+        double f = 0;
+        for (const FingerSchedule& schedule : timing.fingers)
+          if (schedule.mechanism == static_cast<int>(m) && schedule.arm == static_cast<int>(a))
+            f = schedule.duration_s > 0
+                    ? minimumJerk((local - schedule.start_s) / schedule.duration_s)
+                    : (local >= schedule.start_s ? 1.0 : 0.0);
+        for (int v : plan_.mechanisms[m].arms[a].finger_variables)
+          out.mechanism_q[m][v] =
+              (1 - f) * path.front().mechanism_q[m][v] + f * path.back().mechanism_q[m][v];
+      }
+  }
 
   // Staggered joints (Hollerbach & Atkeson): joint j of an arm runs late by j/(n-1) stagger.
   if (!timing.staggered_mechanisms.empty() && timing.move_s > 0) {

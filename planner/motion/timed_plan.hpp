@@ -89,6 +89,12 @@ class TimedPlan {
     std::vector<double> piece_rate, piece_rate_change, piece_accelerate_s;
     double time_scale = 1;  // robot mode: move_s / sum of piece durations
     std::vector<FingerSchedule> fingers;
+    // Fingers on the path: the planner gave the fingers waypoints of their own (pieces in which
+    // only fingers move: a hand opening before it backs away, closing after its approach). The
+    // `lead` leading such pieces are timed in pre_s, the `trail` trailing ones in post_s, and
+    // the fingers follow the polyline everywhere (no FingerSchedule).
+    bool fingers_on_path = false;
+    int lead = 0, trail = 0;
     std::vector<HeldObject> held;
     std::vector<int> staggered_mechanisms;  // human mechanisms whose arms stagger
   };

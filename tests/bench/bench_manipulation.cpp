@@ -168,12 +168,13 @@ int main(int argc, char** argv) {
           "{\"bench\":\"manipulation\",\"scenario\":\"%s\",\"seed\":%d,\"success\":%s,"
           "\"message\":%s,\"time_s\":%.4f,\"object_path_s\":%.4f,\"layer_search_s\":%.4f,"
           "\"transit_s\":%.4f,\"regrasps\":%d,\"layers\":%d,\"segments\":%zu,"
-          "\"collision_checks\":%lld,\"ik_calls\":%lld,\"transit_plans\":%lld}\n",
+          "\"collision_checks\":%lld,\"ik_calls\":%lld,\"transit_plans\":%lld,"
+          "\"pregrasp_fallbacks\":%lld}\n",
           name.c_str(), seed, plan.status.ok() ? "true" : "false",
           quoted(plan.status.ok() ? "" : plan.status.message).c_str(), s.total_s, s.object_path_s,
           s.layer_search_s, s.transit_s, s.regrasps, s.layers, plan.segments.size(),
           static_cast<long long>(s.collision_checks), static_cast<long long>(s.ik_calls),
-          static_cast<long long>(s.transit_plans));
+          static_cast<long long>(s.transit_plans), static_cast<long long>(s.pregrasp_fallbacks));
       std::fflush(stdout);
     }
     const double paper_s = name == "glasses_on_head" ? 180.0 : name == "chess_box" ? 210.0 : 0.0;

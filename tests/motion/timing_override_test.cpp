@@ -90,10 +90,10 @@ TEST(TimingOverride, SegmentDurationsChangeByTheLawsPrediction) {
   EXPECT_GE(fitts_reaches, 2);  // reach and carry at least
 }
 
-// The fingers (place_glasses' plan keeps every finger at rest, so its segments have no finger
-// phase): the synthetic plan of tests/planner/motion, whose reach ends in a grasp (the fingers
-// close after the hand arrives) and whose return follows a release (they open before the arm
-// leaves), timed with the script's settings.
+// The fingers of a plan whose fingers change only between a segment's first and last
+// waypoint: the synthetic plan of tests/planner/motion, whose reach ends in a grasp (the
+// fingers close after the hand arrives) and whose return follows a release (they open before
+// the arm leaves), timed with the script's settings.
 TEST(TimingOverride, FingerPhasesLastTheScriptsTimes) {
   const Shot overridden = withTiming("  finger_close_s: 0.45\n  finger_open_s: 0.4\n");
   const planner::testing::SyntheticScene scene;

@@ -5,12 +5,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <set>
 
 #include "app/plan_command.hpp"
 #include "app/plan_json.hpp"
+#include "planner/kinematics/hand_model.hpp"
 #include "tests/app/temp_cache_home.hpp"
 #include "tests/validation/plan_validator.hpp"
 
@@ -86,6 +88,65 @@ TEST(Scenario, PlaceGlassesOnTable) {
   }
   // Same seed, same plan.json, byte for byte.
   expectSamePlanAgain(planned, kTasks / "place_glasses.yaml");
+}
+
+// The hand closes on the glasses, and only at the grasp: where the first grasp is taken, the
+// grasping hand's 19 finger values are the grasp file's posture (keys mapped by the hand's
+// posture order, HandModel::postureIndex; a file value rounded past a limit is at the limit),
+// not the rest hand; and the reach arrives through a pre-grasp: a straight approach from at
+// least 2.5 cm away (the hand backs away 3 or 6 cm) with the fingers open (their flexions
+// together at least 0.5 rad less than in the grasp), then the fingers close with the arm still.
+TEST(Scenario, TheHandClosesOnTheGlassesOnlyAtTheGrasp) {
+  const PlannedShot planned = planShot(kTasks / "place_glasses.yaml", 1, kTimeLimitS);
+  ASSERT_TRUE(planned.plan.status.ok()) << planned.plan.status.message;
+  const planner::PlanEvent* grasp = nullptr;
+  for (const planner::PlanEvent& e : planned.plan.events)
+    if (e.kind == planner::PlanEvent::Kind::kGrasp && !grasp) grasp = &e;
+  ASSERT_NE(grasp, nullptr);
+  const int m = grasp->arm.mechanism;
+  const planner::ActorModel& actor = planned.problem.actors[static_cast<size_t>(m)];
+  ASSERT_TRUE(actor.human);
+  const planner::PlanArm& arm = planned.plan.mechanisms[static_cast<size_t>(m)].arms[
+      static_cast<size_t>(grasp->arm.arm)];
+  const planner::GraspEffector& effector =
+      planned.problem.objects[static_cast<size_t>(grasp->object)]
+          .grasps.grasps[static_cast<size_t>(grasp->grasp_id)]
+          .effectors[static_cast<size_t>(grasp->arm.effector_index)];
+  const planner::PlanSegment& reach = planned.plan.segments[static_cast<size_t>(grasp->segment)];
+  const Eigen::VectorXd& at_grasp = reach.path.back().mechanism_q[static_cast<size_t>(m)];
+  const planner::KinematicTree& tree = actor.human->tree();
+  double closed_from_rest = 0;
+  for (const auto& [key, value] : effector.fingers) {
+    const int k = planner::HandModel::postureIndex(key);
+    ASSERT_GE(k, 0) << key;
+    const int v = arm.finger_variables[static_cast<size_t>(k)];
+    const planner::JointSpec& joint = tree.joint(tree.jointOfVariable(v));
+    EXPECT_NEAR(at_grasp[v], std::clamp(value, joint.lower, joint.upper), 1e-9) << key;
+    closed_from_rest = std::max(closed_from_rest, std::abs(value - actor.rest_q[v]));
+  }
+  EXPECT_GT(closed_from_rest, 0.3);  // the grasp's hand is not the rest hand
+  const planner::ArmSide side =
+      arm.effector == "left_hand" ? planner::ArmSide::kLeft : planner::ArmSide::kRight;
+  const int hand = actor.human->handLink(side);
+  const Eigen::Vector3d grasped = tree.linkPose(at_grasp, hand).translation();
+  // The last piece closes the fingers with the arm still; the one before approaches straight
+  // with the hand open (the same finger values) from 2.5 cm or more away.
+  ASSERT_GE(reach.path.size(), 3u);
+  const Eigen::VectorXd& before_closing =
+      reach.path[reach.path.size() - 2].mechanism_q[static_cast<size_t>(m)];
+  const Eigen::VectorXd& approach_start =
+      reach.path[reach.path.size() - 3].mechanism_q[static_cast<size_t>(m)];
+  for (int v : arm.arm_variables) EXPECT_NEAR(before_closing[v], at_grasp[v], 1e-12);
+  double opened = 0;  // flexion taken back, summed over the flexion keys
+  for (int k = 0; k < planner::HandModel::kDof; ++k) {
+    const std::string& key = planner::HandModel::postureKeys()[static_cast<size_t>(k)];
+    if (key == "thumbMetacarpal" || key.find("Spread") != std::string::npos) continue;
+    const int v = arm.finger_variables[static_cast<size_t>(k)];
+    opened += at_grasp[v] - before_closing[v];
+  }
+  EXPECT_GT(opened, 0.5);
+  for (int v : arm.finger_variables) EXPECT_NEAR(approach_start[v], before_closing[v], 1e-12);
+  EXPECT_GE((tree.linkPose(approach_start, hand).translation() - grasped).norm(), 0.025);
 }
 
 // The paper's Fig. 1: the glasses are taken from the table, change hands at least once (one

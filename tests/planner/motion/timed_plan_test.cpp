@@ -188,6 +188,59 @@ TEST_F(TimedPlanTest, FingersCloseAfterArrivalAndOpenBeforeLeaving) {
   EXPECT_GE((events[0].frame - 1) / 24.0, events[0].time_s - 1e-9);
 }
 
+// Fingers on the path (the manipulation planner's pre-grasps, docs/timing.md): a reach whose
+// path first opens the hand where it is (fingers only), then moves the arm while the fingers
+// take a travel shape, then closes them at the grasp (fingers only). The opening takes
+// finger_open_s with the arm still, the closing finger_close_s after the arm arrives, and in
+// between every finger follows the polyline - not a straight first -> last change (which would
+// sweep closed fingers along the approach the planner validated open).
+TEST_F(TimedPlanTest, FingersFollowTheirOwnWaypoints) {
+  ManipulationPlan plan = scene.plan;
+  PlanSegment& reach = plan.segments[0];
+  const std::vector<int> fingers = scene.body->handVariables(ArmSide::kRight);
+  const int finger = fingers[3];
+  const PlanWaypoint first = reach.path.front(), last = reach.path.back();
+  const double start_value = first.mechanism_q[0][finger];
+  const double open_value = start_value - 0.4;  // the hand opens wider than it starts
+  PlanWaypoint opened = first;
+  for (int v : fingers) opened.mechanism_q[0][v] -= 0.4;
+  PlanWaypoint arrived = last;  // the arm at the grasp, the fingers still open
+  for (int v : fingers) arrived.mechanism_q[0][v] = opened.mechanism_q[0][v];
+  std::vector<PlanWaypoint> path{first, opened};
+  for (std::size_t i = 1; i + 1 < reach.path.size(); ++i) {
+    PlanWaypoint w = reach.path[i];
+    for (int v : fingers) w.mechanism_q[0][v] = opened.mechanism_q[0][v];
+    path.push_back(w);
+  }
+  path.push_back(arrived);
+  path.push_back(last);
+  reach.path = path;
+  const TimedPlan timed(plan, scene.kinematics(), settings);
+  const TimedSegment& s = timed.segments()[0];
+  const double leave = s.motion_start_s, arrive = s.motion_start_s + s.motion_duration_s;
+  EXPECT_NEAR(leave - s.start_s, settings.finger_open_s, 1e-12);
+  EXPECT_NEAR(s.start_s + s.duration_s - arrive, settings.finger_close_s, 1e-12);
+  // Opening: the arm still, the finger from its start to its open value.
+  const int shoulder = scene.body->armVariables(ArmSide::kRight)[1];
+  EXPECT_EQ(timed.at(s.start_s).mechanism_q[0][shoulder],
+            timed.at(leave).mechanism_q[0][shoulder]);
+  EXPECT_NEAR(timed.at(leave).mechanism_q[0][finger], open_value, 1e-12);
+  const double mid_open = timed.at(s.start_s + 0.5 * settings.finger_open_s).mechanism_q[0][finger];
+  EXPECT_LT(mid_open, start_value - 0.1);
+  EXPECT_GT(mid_open, open_value + 0.1);
+  // The arm moves with the hand open all the way.
+  for (double f : {0.1, 0.5, 0.9})
+    EXPECT_NEAR(timed.at(leave + f * (arrive - leave)).mechanism_q[0][finger], open_value, 1e-12);
+  EXPECT_NE(timed.at(leave + 0.5 * (arrive - leave)).mechanism_q[0][shoulder],
+            timed.at(leave).mechanism_q[0][shoulder]);
+  // Closing after arrival: the arm still, the finger reaches the grasp's value at the end.
+  EXPECT_NEAR(timed.at(arrive).mechanism_q[0][finger], open_value, 1e-12);
+  EXPECT_EQ(timed.at(arrive).mechanism_q[0][shoulder],
+            timed.at(s.start_s + s.duration_s).mechanism_q[0][shoulder]);
+  EXPECT_NEAR(timed.at(s.start_s + s.duration_s).mechanism_q[0][finger],
+              last.mechanism_q[0][finger], 1e-12);
+}
+
 // The chair turns smoothly with the carried object: monotone, at rest at both ends.
 TEST_F(TimedPlanTest, ChairTurnsWithTheObject) {
   const TimedPlan timed(scene.plan, scene.kinematics(), settings);
