@@ -23,7 +23,12 @@ namespace fs = std::filesystem;
 
 const fs::path kTasks = fs::path(INTENT_SOURCE_DIR) / "assets" / "tasks";
 const fs::path kData = fs::path(INTENT_TEST_DIR) / "scenarios" / "data";
-constexpr double kTimeLimitS = 40.0;
+// The planner's wall-clock limit in these tests. Its transits are capped by iterations (the
+// same seed gives the same plan whatever the load), so the limit only has to be out of reach:
+// two_objects' glasses task takes 15-30 s on 2 cores with builds beside it (its hands close
+// on the temples, which leaves fewer grasps along the slide onto the head, hence regrasps),
+// and the same-seed checks plan twice.
+constexpr double kTimeLimitS = 90.0;
 
 int countKind(const planner::ManipulationPlan& plan, planner::SegmentKind kind) {
   int n = 0;
