@@ -209,11 +209,9 @@ Tolerance plannedKeyFrameTolerance(const app::ShotScene& scene, const engine::An
   return t;
 }
 
-TEST(PlannedShotKeyFrames, GlassesOnHeadMatchesGoldens) {
-  const PlannedShot& planned = plannedGlassesOnHead();
+// The key frames match their goldens under plannedKeyFrameTolerance.
+void expectGoldens(const PlannedShot& planned) {
   const app::ShotMotion& motion = planned.motion;
-  ASSERT_TRUE(motion.plan.status.ok()) << motion.plan.status.message;
-  ASSERT_GT(planned.regrasp_frame, 1) << "the plan has no regrasp";
   for (const auto& [frame, label] : plannedKeyFrames()) {
     const auto [image, report] =
         renderFrame(motion.loaded.shot, motion.scene, motion.animation, frame);
@@ -231,11 +229,8 @@ TEST(PlannedShotKeyFrames, GlassesOnHeadMatchesGoldens) {
 // here, not with the golden file, so it holds whatever the plan is (goldens regenerated or not).
 // The shot's bounds (the key light's frustum) must not change with the edit, or every shadow
 // would move and the test would prove nothing.
-TEST(PlannedShotKeyFrames, GlassesRemovedOrFingerMovedFiveMillimetresFails) {
-  const PlannedShot& planned = plannedGlassesOnHead();
+void expectSmallChangesFail(const PlannedShot& planned) {
   const app::ShotMotion& motion = planned.motion;
-  ASSERT_TRUE(motion.plan.status.ok()) << motion.plan.status.message;
-  ASSERT_GT(planned.regrasp_frame, 1) << "the plan has no regrasp";
   const app::Shot& shot = motion.loaded.shot;
   const int glasses = motion.scene.find("glasses");
   const int human = motion.scene.find("human");
@@ -338,6 +333,22 @@ TEST(PlannedShotKeyFrames, GlassesRemovedOrFingerMovedFiveMillimetresFails) {
     const auto [changed, changed_report] = renderFrame(shot, motion.scene, bent, frame);
     ASSERT_TRUE(changed_report.shot_bounds.isApprox(report.shot_bounds)) << "the light moved";
     expectFails(changed, reference, t, side + " hand", side + " index finger moved 5 mm");
+  }
+}
+
+// One test, so the shot is planned once (glasses_on_head plans in ~15 s of CPU since the hands
+// close on their grasps; each test is its own process).
+TEST(PlannedShotKeyFrames, GlassesOnHeadMatchesGoldensAndCatchesSmallChanges) {
+  const PlannedShot& planned = plannedGlassesOnHead();
+  ASSERT_TRUE(planned.motion.plan.status.ok()) << planned.motion.plan.status.message;
+  ASSERT_GT(planned.regrasp_frame, 1) << "the plan has no regrasp";
+  {
+    SCOPED_TRACE("the goldens");
+    expectGoldens(planned);
+  }
+  {
+    SCOPED_TRACE("small changes must fail");
+    expectSmallChangesFail(planned);
   }
 }
 
