@@ -319,16 +319,18 @@ bool HumanArmIk::refine(const Eigen::Isometry3d& target, Eigen::VectorXd& q,
       return false;
     previous_error = error;
     // Eq. 3: a (damped) minimum-norm step dq0 plus the 1-D null space n (Eq. 4).
+    // dq0 = J^T (J J^T + d^2 I)^-1 e, the damped pseudo-inverse (equal to summing
+    // s / (s^2 + d^2) over the singular values, at a fraction of a Jacobi SVD's cost: this loop
+    // is most of the grasp enumeration's time, bench_grasps). n: the last column of the Q of
+    // J^T = QR, orthogonal to J's six rows (Householder QR of a 7 x 6 matrix).
     const Eigen::Matrix<double, 6, 7> j = jac;
-    Eigen::JacobiSVD<Eigen::Matrix<double, 6, 7>> svd(j, Eigen::ComputeFullU | Eigen::ComputeFullV);
-    const Eigen::Matrix<double, 6, 1> ue = svd.matrixU().transpose() * e;
-    Eigen::Matrix<double, 7, 1> dq0 = Eigen::Matrix<double, 7, 1>::Zero();
     const double damping2 = 1e-6;
-    for (int i = 0; i < 6; ++i) {
-      const double s = svd.singularValues()[i];
-      dq0 += (s / (s * s + damping2)) * ue[i] * svd.matrixV().col(i);
-    }
-    const Eigen::Matrix<double, 7, 1> n = svd.matrixV().col(6);
+    const Eigen::Matrix<double, 6, 6> jjt =
+        j * j.transpose() + damping2 * Eigen::Matrix<double, 6, 6>::Identity();
+    const Eigen::Matrix<double, 7, 1> dq0 = j.transpose() * jjt.ldlt().solve(e);
+    const Eigen::HouseholderQR<Eigen::Matrix<double, 7, 6>> qr(j.transpose());
+    const Eigen::Matrix<double, 7, 1> n =
+        qr.householderQ() * Eigen::Matrix<double, 7, 1>::Unit(6);
     // Eq. 4: q + dq0 + r n must stay within the limits; among those r, the one with the
     // least joint motion |dq0 + r n| (r = -dq0.n, clamped into the feasible interval).
     double r_lo = -std::numeric_limits<double>::infinity();
