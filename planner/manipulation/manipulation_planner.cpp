@@ -971,6 +971,10 @@ class TaskPlanner {
     std::set<std::pair<StateKey, StateKey>> failed;
     std::map<std::pair<StateKey, StateKey>, std::vector<Config>> planned;
     for (int attempt = 0; attempt < 8; ++attempt) {
+      if (seconds(run_start_) > settings_.time_limit_s) {
+        why = "time limit reached";
+        return false;
+      }
       // Breadth-first search for the fewest changes.
       std::map<StateKey, StateKey> parent;
       std::map<StateKey, int> depth;
@@ -1011,6 +1015,10 @@ class TaskPlanner {
       std::vector<Piece> pieces;
       bool ok = true;
       for (std::size_t i = 1; i < chain.size() && ok; ++i) {
+        if (seconds(run_start_) > settings_.time_limit_s) {
+          why = "time limit reached";
+          return false;
+        }
         const auto edge = std::make_pair(chain[i - 1], chain[i]);
         int a = 0;
         while (chain[i - 1].option[a] == chain[i].option[a]) ++a;
