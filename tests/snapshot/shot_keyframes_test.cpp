@@ -83,6 +83,10 @@ const PlannedShot& plannedGlassesOnHead() {
     app::ShotMotionRequest request;
     request.script = fs::path(INTENT_SOURCE_DIR) / "assets" / "tasks" / "glasses_on_head.yaml";
     request.fps = 12;
+    // Out of reach: the plan does not depend on the clock (transits are iteration-capped), and
+    // this test also runs in the sanitizer build, where planning glasses_on_head with its
+    // regrasps takes several times the 15 s of CPU it takes in a release build.
+    request.time_limit_s = 600;
     s.motion = app::buildShotMotion(request);
     if (!s.motion.plan.status.ok()) return s;
     int regrasp = -1;
