@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <shared_mutex>
 #include <stdexcept>
 
 #include "planner/collision/fcl_world_data.hpp"
@@ -124,7 +125,7 @@ CollisionContext::CollisionContext(const CollisionWorld& world)
     : world_(world), impl_(std::make_unique<Impl>()) {
   const FclWorldData& data = world.fclData();
   {
-    std::lock_guard<std::mutex> lock(data.construction_mutex);
+    std::unique_lock<std::shared_mutex> lock(data.geometry_mutex);
     for (BodyId id = 0; id < world.bodyCount(); ++id) {
       auto object = std::make_unique<fcl::CollisionObjectd>(data.geometry[id]);
       object->setUserData(reinterpret_cast<void*>(static_cast<std::intptr_t>(id)));
@@ -182,6 +183,7 @@ void CollisionContext::place(const WorldState& state) {
 }
 
 bool CollisionContext::inCollision(const WorldState& state) {
+  std::shared_lock<std::shared_mutex> lock(world_.fclData().geometry_mutex);
   CollisionReport report;
   place(state);
   ++collision_checks_;
@@ -198,6 +200,7 @@ bool CollisionContext::inCollision(const WorldState& state) {
 }
 
 CollisionReport CollisionContext::collisionReport(const WorldState& state) {
+  std::shared_lock<std::shared_mutex> lock(world_.fclData().geometry_mutex);
   CollisionReport report;
   place(state);
   ++collision_checks_;
@@ -217,6 +220,7 @@ CollisionReport CollisionContext::collisionReport(const WorldState& state) {
 }
 
 double CollisionContext::clearance(const WorldState& state, double limit_m) {
+  std::shared_lock<std::shared_mutex> lock(world_.fclData().geometry_mutex);
   place(state);
   ++distance_queries_;
   QueryData& q = impl_->query;

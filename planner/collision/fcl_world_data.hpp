@@ -4,7 +4,7 @@
 #include <fcl/fcl.h>
 
 #include <memory>
-#include <mutex>
+#include <shared_mutex>
 #include <vector>
 
 namespace intent::planner {
@@ -12,9 +12,14 @@ namespace intent::planner {
 // BVHs per body, shared read-only with every CollisionContext.
 struct FclWorldData {
   std::vector<std::shared_ptr<fcl::CollisionGeometryd>> geometry;  // per BodyId
-  // fcl::CollisionObject's constructor recomputes the geometry's local AABB (a write); contexts
-  // take this lock while they build their objects so concurrent construction is race-free.
-  mutable std::mutex construction_mutex;
+  // fcl::CollisionObject's constructor recomputes the geometry's local AABB in place
+  // (BVHModel::computeLocalAABB zeroes aabb_radius, then grows it vertex by vertex), while every
+  // query reads it (CollisionObject::computeAABB, the broadphase). So a context building its
+  // objects takes this lock exclusively and a context querying holds it shared: a query in one
+  // thread never sees the half-recomputed radius of a context being built in another (which
+  // made ContextsPerThreadShareOneWorld miss collisions, about once in a few hundred runs under
+  // load). Queries never wait for each other.
+  mutable std::shared_mutex geometry_mutex;
 };
 
 }  // namespace intent::planner

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <map>
 #include <thread>
 
@@ -231,6 +232,34 @@ TEST(ArmJointSpace, DisplacementBoundCoversEveryVertexMotion) {
       }
     }
   }
+}
+
+// A context being built in one thread (its FCL objects recompute the shared geometry's local
+// AABB in place) while another thread queries: the querying thread still sees the serial
+// answers. Without the geometry lock (fcl_world_data.hpp) the querying thread reads a
+// half-recomputed bounding radius and misses collisions.
+TEST(CollisionContext, BuildingAContextWhileAnotherQueriesGivesTheSerialAnswers) {
+  const auto scene = makeHumanTableScene();
+  const KinematicTree& tree = scene.arm->tree();
+  std::vector<Eigen::VectorXd> samples;
+  Random rng(7);
+  for (int i = 0; i < 300; ++i) samples.push_back(tree.randomConfiguration(rng));
+  std::vector<char> serial(samples.size()), seen(samples.size());
+  CollisionContext context(*scene.world);
+  for (std::size_t i = 0; i < samples.size(); ++i)
+    serial[i] = context.inCollision(scene.state(samples[i]));
+  std::atomic<bool> querying{true};
+  std::thread builder([&] {
+    while (querying.load()) CollisionContext another(*scene.world);
+  });
+  int mismatches = 0;
+  for (int round = 0; round < 20; ++round)
+    for (std::size_t i = 0; i < samples.size(); ++i)
+      mismatches += context.inCollision(scene.state(samples[i])) != serial[i];
+  querying = false;
+  builder.join();
+  EXPECT_EQ(mismatches, 0);
+  EXPECT_GT(std::count(serial.begin(), serial.end(), 1), 0);
 }
 
 // One const world, one context per thread: both threads see the same answers as a serial run.
