@@ -13,6 +13,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "app/did_you_mean.hpp"
+#include "planner/collision/segment_closest_points.hpp"
 #include "planner/collision/triangle_mesh.hpp"
 
 namespace intent::app {
@@ -214,36 +215,6 @@ planner::TriangleMesh skinTrianglesOf(const engine::Model& model, const RestVert
     }
   }
   return out;
-}
-
-// Squared distance between segments p0-p1 and q0-q1 (Ericson, Real-Time Collision Detection
-// 5.1.9).
-double segmentDistance(const Vector3d& p0, const Vector3d& p1, const Vector3d& q0,
-                       const Vector3d& q1) {
-  const Vector3d d1 = p1 - p0, d2 = q1 - q0, r = p0 - q0;
-  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
-  double s = 0, t = 0;
-  if (a <= 1e-18 && e <= 1e-18) return r.norm();
-  if (a <= 1e-18) {
-    t = std::clamp(f / e, 0.0, 1.0);
-  } else {
-    const double c = d1.dot(r);
-    if (e <= 1e-18) {
-      s = std::clamp(-c / a, 0.0, 1.0);
-    } else {
-      const double b = d1.dot(d2), denom = a * e - b * b;
-      s = denom > 1e-18 ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
-      t = (b * s + f) / e;
-      if (t < 0) {
-        t = 0;
-        s = std::clamp(-c / a, 0.0, 1.0);
-      } else if (t > 1) {
-        t = 1;
-        s = std::clamp((b - c) / a, 0.0, 1.0);
-      }
-    }
-  }
-  return ((p0 + s * d1) - (q0 + t * d2)).norm();
 }
 
 // Joint values of one arm given, in its parent (torso) frame, the upper-arm link's rotation,
@@ -683,7 +654,7 @@ HumanActor buildHumanActor(const ActorSpec& actor, const engine::Model& model, c
                      b0 = seat_from_link[static_cast<size_t>(b.link)] * b.a,
                      b1 = seat_from_link[static_cast<size_t>(b.link)] * b.b;
       const bool related = a.parent_bone == b.bone || b.parent_bone == a.bone;
-      if (related || segmentDistance(a0, a1, b0, b1) < a.radius_m + b.radius_m)
+      if (related || planner::segmentDistance(a0, a1, b0, b1) < a.radius_m + b.radius_m)
       {
         std::string first = bodyName(a), second = bodyName(b);
         if (second < first) std::swap(first, second);

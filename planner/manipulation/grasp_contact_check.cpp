@@ -6,6 +6,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "planner/collision/segment_closest_points.hpp"
+
 namespace intent::planner {
 namespace {
 
@@ -57,35 +59,6 @@ Vector3d closestOnTriangle(const Vector3d& p, const Tri& t) {
   return a + ab * vb * denom + ac * vc * denom;
 }
 
-// Distance between segments p1q1 and p2q2 (Ericson 5.1.9).
-double segmentSegmentDistance(const Vector3d& p1, const Vector3d& q1, const Vector3d& p2,
-                              const Vector3d& q2) {
-  const Vector3d d1 = q1 - p1, d2 = q2 - p2, r = p1 - p2;
-  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
-  double s = 0, t = 0;
-  if (a <= 1e-18 && e <= 1e-18) return r.norm();
-  if (a <= 1e-18) {
-    t = std::clamp(f / e, 0.0, 1.0);
-  } else {
-    const double c = d1.dot(r);
-    if (e <= 1e-18) {
-      s = std::clamp(-c / a, 0.0, 1.0);
-    } else {
-      const double b = d1.dot(d2), denom = a * e - b * b;
-      s = denom > 1e-18 ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
-      t = (b * s + f) / e;
-      if (t < 0) {
-        t = 0;
-        s = std::clamp(-c / a, 0.0, 1.0);
-      } else if (t > 1) {
-        t = 1;
-        s = std::clamp((b - c) / a, 0.0, 1.0);
-      }
-    }
-  }
-  return ((p1 + s * d1) - (p2 + t * d2)).norm();
-}
-
 // Whether segment pq crosses triangle t (Moller-Trumbore, both sides).
 bool segmentHitsTriangle(const Vector3d& p, const Vector3d& q, const Tri& t) {
   const Vector3d dir = q - p, e1 = t[1] - t[0], e2 = t[2] - t[0];
@@ -107,7 +80,7 @@ bool segmentHitsTriangle(const Vector3d& p, const Vector3d& q, const Tri& t) {
 double segmentTriangleDistance(const Vector3d& p, const Vector3d& q, const Tri& t) {
   if (segmentHitsTriangle(p, q, t)) return 0.0;
   double d = std::min((p - closestOnTriangle(p, t)).norm(), (q - closestOnTriangle(q, t)).norm());
-  for (int k = 0; k < 3; ++k) d = std::min(d, segmentSegmentDistance(p, q, t[k], t[(k + 1) % 3]));
+  for (int k = 0; k < 3; ++k) d = std::min(d, segmentDistance(p, q, t[k], t[(k + 1) % 3]));
   return d;
 }
 
@@ -120,7 +93,7 @@ double triangleTriangleDistance(const Tri& x, const Tri& y) {
     if (segmentHitsTriangle(a, b, y) || segmentHitsTriangle(c, e, x)) return 0.0;
     d = std::min(d, (x[k] - closestOnTriangle(x[k], y)).norm());
     d = std::min(d, (y[k] - closestOnTriangle(y[k], x)).norm());
-    for (int j = 0; j < 3; ++j) d = std::min(d, segmentSegmentDistance(a, b, y[j], y[(j + 1) % 3]));
+    for (int j = 0; j < 3; ++j) d = std::min(d, segmentDistance(a, b, y[j], y[(j + 1) % 3]));
   }
   return d;
 }
@@ -362,7 +335,7 @@ double ContactObject::meshSignedDistance(const ContactObject& link, const Eigen:
 }
 
 double capsuleDistance(const Capsule& first, const Capsule& second) {
-  return segmentSegmentDistance(first.a, first.b, second.a, second.b) - first.radius_m -
+  return segmentDistance(first.a, first.b, second.a, second.b) - first.radius_m -
          second.radius_m;
 }
 

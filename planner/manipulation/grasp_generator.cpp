@@ -15,6 +15,8 @@
 #include <tuple>
 #include <unordered_map>
 
+#include "planner/collision/segment_closest_points.hpp"
+
 namespace intent::planner {
 namespace {
 
@@ -365,36 +367,6 @@ struct PinchAperture {
   bool ok = false;
 };
 
-// The closest points of segments [p1, q1] and [p2, q2] (Ericson, Real-Time Collision
-// Detection, 5.1.9).
-std::pair<Vector3d, Vector3d> closestOnSegments(const Vector3d& p1, const Vector3d& q1,
-                                                const Vector3d& p2, const Vector3d& q2) {
-  const Vector3d d1 = q1 - p1, d2 = q2 - p2, r = p1 - p2;
-  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
-  double s = 0, t = 0;
-  if (a <= 1e-18 && e <= 1e-18) return {p1, p2};
-  if (a <= 1e-18) {
-    t = std::clamp(f / e, 0.0, 1.0);
-  } else {
-    const double c = d1.dot(r);
-    if (e <= 1e-18) {
-      s = std::clamp(-c / a, 0.0, 1.0);
-    } else {
-      const double b = d1.dot(d2), denom = a * e - b * b;
-      s = denom > 1e-18 ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
-      t = (b * s + f) / e;
-      if (t < 0) {
-        t = 0;
-        s = std::clamp(-c / a, 0.0, 1.0);
-      } else if (t > 1) {
-        t = 1;
-        s = std::clamp((b - c) / a, 0.0, 1.0);
-      }
-    }
-  }
-  return {p1 + s * d1, p2 + t * d2};
-}
-
 // The opening makePinch starts from, per key (radians added to the pinch posture): index middle
 // and last joint, thumb base, middle and last joint.
 std::vector<std::pair<std::string, double>> pinchOpening(const HandRoles& h) {
@@ -433,7 +405,7 @@ PinchAperture pinchAperture(const GeneratorEffector& e, double gap) {
     double nearest = std::numeric_limits<double>::infinity();
     for (const Capsule& ci : model.links[static_cast<std::size_t>(il)].capsules)
       for (const Capsule& ct : model.links[static_cast<std::size_t>(tl)].capsules) {
-        const auto [pi, pt] = closestOnSegments(world[il] * ci.a, world[il] * ci.b,
+        const auto [pi, pt] = closestPointsOnSegments(world[il] * ci.a, world[il] * ci.b,
                                                 world[tl] * ct.a, world[tl] * ct.b);
         const double d = (pi - pt).norm() - ci.radius_m - ct.radius_m;
         if (d < nearest) {
