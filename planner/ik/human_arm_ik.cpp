@@ -135,13 +135,38 @@ HumanArmIk::HumanArmIk(const HumanArm& arm, HumanArmIkOptions options)
 
 Status HumanArmIk::solve(const Eigen::Isometry3d& parent_from_hand,
                          HumanArmIkSolution& solution) const {
+  return solveFrom(parent_from_hand, nullptr, solution);
+}
+
+Status HumanArmIk::solveAtSwivel(const Eigen::Isometry3d& parent_from_hand, double swivel_rad,
+                                 HumanArmIkSolution& solution) const {
+  return solveFrom(parent_from_hand, &swivel_rad, solution);
+}
+
+double HumanArmIk::swivelOf(const Eigen::VectorXd& q,
+                            const Eigen::Isometry3d& parent_from_hand) const {
+  const HumanArmParameters& p = arm_->parameters();
+  const Eigen::Vector3d wrist =
+      arm_->mirror() * (p.parent_from_shoulder.inverse() * parent_from_hand).translation();
+  const SwivelCircle circle = swivelCircle(wrist, p.upper_arm_length_m, p.forearm_length_m);
+  // The upper arm's direction for (eta, theta) (evaluate() below: theta = acos(-u.z),
+  // eta = atan2(u.x, u.y)); canonical (right-arm) values for either arm.
+  const double eta = q[HumanArm::kYaw], theta = q[HumanArm::kElevation];
+  const Eigen::Vector3d u(std::sin(theta) * std::sin(eta), std::sin(theta) * std::cos(eta),
+                          -std::cos(theta));
+  const Eigen::Vector3d offset = p.upper_arm_length_m * u - circle.centre;
+  return std::atan2(offset.dot(circle.v), offset.dot(circle.u));
+}
+
+Status HumanArmIk::solveFrom(const Eigen::Isometry3d& parent_from_hand, const double* start_swivel,
+                             HumanArmIkSolution& solution) const {
   // Into the right-arm shoulder frame: undo the shoulder placement, then mirror.
   const Eigen::Isometry3d shoulder_from_hand =
       arm_->parameters().parent_from_shoulder.inverse() * parent_from_hand;
   const Eigen::Matrix3d m = arm_->mirror();
   const Eigen::Vector3d wrist = m * shoulder_from_hand.translation();
   const Eigen::Matrix3d hand = m * shoulder_from_hand.linear() * m;
-  Status status = solveCanonical(wrist, &hand, solution);
+  Status status = solveCanonical(wrist, &hand, start_swivel, solution);
   // Outside the reach, or an elbow flexion out of range: no swivel angle can help.
   if (!status.ok() && solution.swivel_candidates == 0) return status;
 
@@ -162,10 +187,11 @@ Status HumanArmIk::solvePosition(const Eigen::Vector3d& wrist_in_parent,
                                  HumanArmIkSolution& solution) const {
   const Eigen::Vector3d wrist =
       arm_->mirror() * (arm_->parameters().parent_from_shoulder.inverse() * wrist_in_parent);
-  return solveCanonical(wrist, nullptr, solution);
+  return solveCanonical(wrist, nullptr, nullptr, solution);
 }
 
 Status HumanArmIk::solveCanonical(const Eigen::Vector3d& wrist, const Eigen::Matrix3d* hand,
+                                  const double* start_swivel,
                                   HumanArmIkSolution& solution) const {
   const HumanArmParameters& p = arm_->parameters();
   const HumanArmLimits& l = p.limits;
@@ -193,8 +219,10 @@ Status HumanArmIk::solveCanonical(const Eigen::Vector3d& wrist, const Eigen::Mat
   solution.model_angles = soechtingFlanders(wrist, options_.model);
   const Eigen::Vector3d model_elbow = lu * upperArmDirection(solution.model_angles);
   const Eigen::Vector3d offset = model_elbow - circle.centre;
-  const double phi0 = std::atan2(offset.dot(circle.v), offset.dot(circle.u));
-  solution.model_swivel_rad = phi0;
+  solution.model_swivel_rad = std::atan2(offset.dot(circle.v), offset.dot(circle.u));
+  // Where the search starts: the model's swivel, or the caller's.
+  const double phi0 =
+      start_swivel ? std::remainder(*start_swivel, kTwoPi) : solution.model_swivel_rad;
 
   Candidate chosen = evaluate(circle, phi0, wrist, lu, lf, elbow, hand, l);
   Candidate closest = chosen;

@@ -60,6 +60,17 @@ class HumanArmIk {
   // e.g. the torso). kUnreachable outside the workspace, kJointLimits when no posture
   // within limits reaches the pose.
   Status solve(const Eigen::Isometry3d& parent_from_hand, HumanArmIkSolution& solution) const;
+  // The same with the arm's redundancy chosen by the caller: stage 1 starts from swivel angle
+  // `swivel_rad` (HumanArmIkSolution::swivel_rad's convention) instead of the model's phi0;
+  // stages 2-4 are unchanged (the sweep for the limits starts there). For an elbow moved off
+  // the natural posture to clear an obstacle (the paper's §6 future work: the model does not
+  // avoid obstacles), or a posture continued from one that was.
+  Status solveAtSwivel(const Eigen::Isometry3d& parent_from_hand, double swivel_rad,
+                       HumanArmIkSolution& solution) const;
+  // The swivel angle of posture q (HumanArm::Joint order) about the shoulder-wrist axis of the
+  // hand target parent_from_hand: q's elbow projected on that target's swivel circle (where q
+  // reaches the target, its own swivel angle).
+  double swivelOf(const Eigen::VectorXd& q, const Eigen::Isometry3d& parent_from_hand) const;
   // Stages 1-2 only: shoulder and elbow for a wrist-centre position (parent frame), wrist
   // joints left at 0. Used to study the arm posture alone (Soechting & Terzuolo).
   Status solvePosition(const Eigen::Vector3d& wrist_in_parent, HumanArmIkSolution& solution) const;
@@ -71,7 +82,9 @@ class HumanArmIk {
 
  private:
   Status solveCanonical(const Eigen::Vector3d& wrist, const Eigen::Matrix3d* hand_rotation,
-                        HumanArmIkSolution& solution) const;
+                        const double* start_swivel, HumanArmIkSolution& solution) const;
+  Status solveFrom(const Eigen::Isometry3d& parent_from_hand, const double* start_swivel,
+                   HumanArmIkSolution& solution) const;
   bool refine(const Eigen::Isometry3d& parent_from_hand, Eigen::VectorXd& q, int& iterations) const;
 
   const HumanArm* arm_;

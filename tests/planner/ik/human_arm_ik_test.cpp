@@ -115,6 +115,78 @@ TEST(HumanArmIk, IsDeterministic) {
   }
 }
 
+// The arm's redundancy on request (solveAtSwivel): for in-limit postures q0 of either arm, the
+// answer at q0's own swivel angle (swivelOf) reaches q0's hand pose exactly and puts the elbow
+// where asked - it is q0's posture (the elbow and the hand fix every joint up to the shoulder's
+// Euler branch, so the elbow and the hand pose are compared). At the model's swivel angle it is
+// solve()'s answer, bit for bit.
+TEST(HumanArmIk, SolveAtSwivelPutsTheElbowWhereAsked) {
+  for (ArmSide side : {ArmSide::kRight, ArmSide::kLeft}) {
+    const HumanArm arm = makeArm(side);
+    const HumanArmIk ik(arm);
+    Random rng(11);
+    int solved = 0, tried = 0, placed = 0;
+    for (int i = 0; i < 500; ++i) {
+      Eigen::VectorXd q0 = arm.tree().randomConfiguration(rng);
+      while (!arm.withinLimits(q0)) q0 = arm.tree().randomConfiguration(rng);
+      const Eigen::Isometry3d target = arm.handPose(q0);
+      const double phi = ik.swivelOf(q0, target);
+      HumanArmIkSolution at;
+      ++tried;
+      if (!ik.solveAtSwivel(target, phi, at).ok()) continue;
+      ++solved;
+      ASSERT_TRUE(arm.withinLimits(at.q)) << "sample " << i;
+      const Eigen::Isometry3d reached = arm.handPose(at.q);
+      ASSERT_LT(positionError(reached, target), 1e-8) << "sample " << i;
+      ASSERT_LT(orientationError(reached, target), 1e-8) << "sample " << i;
+      // The elbow where asked: 1e-6 rad of swivel is 0.3 um of elbow on a 0.3 m upper arm.
+      placed += std::abs(std::remainder(ik.swivelOf(at.q, target) - phi, 2 * M_PI)) < 1e-6 &&
+                std::abs(at.swivel_rad - phi) < 1e-9;
+      // At the model's swivel: solve()'s answer.
+      HumanArmIkSolution natural, again;
+      if (ik.solve(target, natural).ok()) {
+        ASSERT_TRUE(ik.solveAtSwivel(target, natural.model_swivel_rad, again).ok());
+        ASSERT_EQ(again.q, natural.q) << "sample " << i;
+      }
+    }
+    // q0 itself is an answer at its swivel, so nearly every target must be solved, with the
+    // elbow at q0's.
+    EXPECT_GE(solved, 0.99 * tried) << (side == ArmSide::kRight ? "right" : "left");
+    EXPECT_GE(placed, 0.99 * solved) << (side == ArmSide::kRight ? "right" : "left");
+  }
+}
+
+// Other swivel angles move the elbow round its circle and keep the hand where asked: the
+// redundancy an obstacle-avoiding caller uses (GraspAssigner's alternatives, 30 and 60 degrees
+// either way).
+TEST(HumanArmIk, SolveAtSwivelMovesTheElbowAndKeepsTheHand) {
+  const HumanArm arm = makeArm(ArmSide::kRight);
+  const HumanArmIk ik(arm);
+  Random rng(5);
+  int moved = 0;
+  for (int i = 0; i < 200; ++i) {
+    Eigen::VectorXd q0 = arm.tree().randomConfiguration(rng);
+    while (!arm.withinLimits(q0)) q0 = arm.tree().randomConfiguration(rng);
+    const Eigen::Isometry3d target = arm.handPose(q0);
+    HumanArmIkSolution natural;
+    if (!ik.solve(target, natural).ok()) continue;
+    for (double offset : {30 * kDeg, -30 * kDeg, 60 * kDeg, -60 * kDeg}) {
+      HumanArmIkSolution other;
+      if (!ik.solveAtSwivel(target, natural.swivel_rad + offset, other).ok()) continue;
+      ASSERT_LT(positionError(arm.handPose(other.q), target), 1e-8);
+      ASSERT_LT(orientationError(arm.handPose(other.q), target), 1e-8);
+      ASSERT_TRUE(arm.withinLimits(other.q));
+      // Where the limits allow the asked angle itself (no sweep), the elbow is there.
+      if (other.swivel_candidates == 1) {
+        ASSERT_NEAR(std::remainder(other.swivel_rad - natural.swivel_rad - offset, 2 * M_PI),
+                    0.0, 1e-9);
+        ++moved;
+      }
+    }
+  }
+  EXPECT_GT(moved, 100);
+}
+
 TEST(HumanArmIk, ReportsUnreachableTargets) {
   const HumanArm arm = makeArm(ArmSide::kRight);
   const HumanArmIk ik(arm);
