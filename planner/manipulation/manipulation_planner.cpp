@@ -13,6 +13,7 @@
 #include "planner/collision/arm_joint_space.hpp"
 #include "planner/kinematics/hand_model.hpp"
 #include "planner/common/random.hpp"
+#include "planner/manipulation/carry_continuity.hpp"
 #include "planner/manipulation/joint_subset_space.hpp"
 #include "planner/search/path_smoother.hpp"
 #include "planner/search/rrt_connect_planner.hpp"
@@ -429,6 +430,11 @@ class TaskPlanner {
       if (assigner_.checkCollision(context_, next.posed, x, nullptr, support) !=
           Infeasibility::kFeasible)
         continue;
+      std::vector<CarryState> steps;  // the transfer's own continuity test (carry_continuity.hpp)
+      if (!densifyCarry(assigner_, carryLimits(6),
+                        carryState(assigner_, from.list[i].posed, from.world_from_object),
+                        carryState(assigner_, next.posed, x), steps, &stats_.ik_calls))
+        continue;
       next.parent = i;
       out.push_back(std::move(next));
     }
@@ -497,9 +503,10 @@ class TaskPlanner {
     }
     std::vector<PosedAssignment> list;
     for (const PathEntry& e : nodes.back().list) list.push_back(e.posed);
-    ObjectPathResult result =
-        searchObjectPath(*assigner, context_, start, list, end, settings_.object_path,
-                         TerminationCondition{remaining, 0}, rng_.next());
+    ObjectPathSettings path_settings = settings_.object_path;
+    path_settings.max_grasp_drift_m = settings_.max_grasp_drift_m;  // the transfer's own
+    ObjectPathResult result = searchObjectPath(*assigner, context_, start, list, end, path_settings,
+                                               TerminationCondition{remaining, 0}, rng_.next());
     stats_.ik_calls += result.stats.ik_calls;
     if (!result.status.ok()) return result.status;
     // Join: the search's first node is the lifted start (its list = the lift's last list,
@@ -1095,46 +1102,20 @@ class TaskPlanner {
     int node;  // the path node it is, or the node ending the interval it was inserted in
   };
 
-  // The largest distance of an object point from where the holders of `ref` would put it at
-  // joint values q, with the object at x (each holder's grip as it is at ref).
-  double graspDrift(const Carried& ref, const Config& q, const Eigen::Isometry3d& x) const {
-    double worst = 0;
-    for (int a : ref.posture.scene_arms) {
-      const SceneArm& arm = scene_.arms()[a];
-      const Eigen::Isometry3d grip =
-          scene_.linkPose(arm.mechanism, ref.q[arm.mechanism], arm.effector_link).inverse() * ref.x;
-      const Eigen::Isometry3d d =
-          x.inverse() * scene_.linkPose(arm.mechanism, q[arm.mechanism], arm.effector_link) * grip;
-      worst = std::max(worst, d.translation().norm() +
-                                  object_radius_ * Eigen::AngleAxisd(d.rotation()).angle());
-    }
-    return worst;
+  CarryContinuity carryLimits(int depth) const {
+    return {settings_.object_path.continuity_rad, settings_.max_grasp_drift_m, object_radius_,
+            depth};
   }
 
-  // Between two carried configurations, inserts IK postures (each nearest its predecessor) at
-  // the interpolated object poses until linear joint interpolation keeps every holding effector
-  // within settings_.max_grasp_drift_m of its grasp: a coarse step with the chair turning (the
-  // hand moves on an arc, the object on its chord) would otherwise let the object slip in the
-  // hand. False where a midpoint has no continuous posture.
+  // Between two carried configurations, the waypoints of the shared carry-continuity test
+  // (carry_continuity.hpp), the one the object-path search accepted the edge by.
   bool densify(const Carried& a, const Carried& b, int depth, std::vector<Carried>& out) {
-    Config mid_q(a.q.size());
-    for (std::size_t m = 0; m < a.q.size(); ++m) mid_q[m] = 0.5 * (a.q[m] + b.q[m]);
-    Eigen::Isometry3d mid_x = Eigen::Isometry3d::Identity();
-    mid_x.translation() = 0.5 * (a.x.translation() + b.x.translation());
-    mid_x.linear() = Eigen::Quaterniond(a.x.rotation())
-                         .slerp(0.5, Eigen::Quaterniond(b.x.rotation()))
-                         .toRotationMatrix();
-    if (graspDrift(b, mid_q, mid_x) <= settings_.max_grasp_drift_m) {
-      out.push_back(b);
-      return true;
-    }
-    if (depth == 0) return false;
-    Carried mid{PosedAssignment{}, mid_x, {}, b.node};
-    if (assigner_.track(a.posture, mid_x, settings_.object_path.continuity_rad, mid.posture,
-                        &stats_.ik_calls) != Infeasibility::kFeasible)
+    std::vector<CarryState> steps;
+    if (!densifyCarry(assigner_, carryLimits(depth), {a.posture, a.x, a.q}, {b.posture, b.x, b.q},
+                      steps, &stats_.ik_calls))
       return false;
-    mid.q = assigner_.configuration(mid.posture, mid_x);
-    return densify(a, mid, depth - 1, out) && densify(mid, b, depth - 1, out);
+    for (CarryState& s : steps) out.push_back({std::move(s.posture), s.x, std::move(s.q), b.node});
+    return true;
   }
 
   // Validates a layer's transfer with the object held; returns its piece.

@@ -10,6 +10,7 @@
 
 #include "planner/collision/object_pose_space.hpp"
 #include "planner/common/random.hpp"
+#include "planner/manipulation/carry_continuity.hpp"
 #include "planner/search/navigation_function.hpp"
 #include "planner/search/object_rpp_planner.hpp"
 
@@ -30,6 +31,7 @@ struct KeyHash {
 };
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
+constexpr double kPi = 3.14159265358979323846;
 
 // IK answers of one arm for one grasp effector at one cell.
 struct IkEntry {
@@ -61,11 +63,10 @@ class Search {
     rpp.arbitration_epsilon = settings.arbitration_epsilon;
     rpp_ = std::make_unique<ObjectRpp>(*space_, rpp);
     step_ = rpp_->step();
-    for (const Eigen::Vector3d& point : rpp_->controlPoints())
-      fields_.push_back(
-          computeNf2(rpp_->grid(), rpp_->field(), nearestFreeCell(rpp_->grid(), goal * point)));
     start_q_ = ObjectPoseSpace::configuration(start);
-    for (const SceneArm& arm : scene_.arms()) (void)arm;
+    carry_.continuity_rad = settings.continuity_rad;
+    carry_.max_grasp_drift_m = settings.max_grasp_drift_m;
+    carry_.object_radius_m = scene_.world().body(scene_.world().objectBody()).bounding_radius_m;
   }
 
   ObjectPathResult run(std::vector<PosedAssignment> initial) {
@@ -212,6 +213,8 @@ class Search {
       if (!continueAt(key, x, grasp, entry.posed.scene_arms, entry.posed.arm_q,
                       entry.posed.assignment, next.posed))
         return;
+      // The transfer interpolates an unslid entry from its parent: accept only what it passes.
+      if (!slid && !carries(entry.posed, from.world_from_object, next.posed, x)) return;
       seen.insert(id);
       next.parent = parent;
       next.slid = slid;
@@ -224,6 +227,14 @@ class Search {
         for (int h : neighbours(from.list[i].posed.assignment.grasp_id)) add(i, h, true);
     }
     return out;
+  }
+
+  // The transfer's continuity test between two postures of one grasp (carry_continuity.hpp).
+  bool carries(const PosedAssignment& a, const Eigen::Isometry3d& xa, const PosedAssignment& b,
+               const Eigen::Isometry3d& xb) {
+    scratch_.clear();
+    return densifyCarry(assigner_, carry_, carryState(assigner_, a, xa),
+                        carryState(assigner_, b, xb), scratch_, &ik_calls_);
   }
 
   const std::vector<int>& neighbours(int grasp) {
@@ -263,7 +274,32 @@ class Search {
     nodes_.resize(size);
   }
 
-  // Every assignment feasible at the current node: a regrasp point (Koga et al. §3.2).
+  // Whether `held` and `next`, on disjoint arms, hold the object at x together: the state a
+  // single-arm regrasp from one to the other passes through (both posed, the object touching
+  // only their contact links).
+  bool holdTogether(const PosedAssignment& held, const PosedAssignment& next,
+                    const Eigen::Isometry3d& x) {
+    for (int a : next.scene_arms)
+      if (std::find(held.scene_arms.begin(), held.scene_arms.end(), a) != held.scene_arms.end())
+        return false;
+    std::vector<Eigen::VectorXd> q = assigner_.configuration(held, x);
+    const std::vector<Eigen::VectorXd> q_next = assigner_.configuration(next, x);
+    std::vector<int> arms = held.scene_arms;
+    for (int a : next.scene_arms) {
+      const SceneArm& arm = scene_.arms()[a];
+      for (int v : arm.arm_variables) q[arm.mechanism][v] = q_next[arm.mechanism][v];
+      for (int v : arm.finger_variables) q[arm.mechanism][v] = q_next[arm.mechanism][v];
+      arms.push_back(a);
+    }
+    WorldState& state = context_.scratchState();
+    state.arm_q = std::move(q);
+    state.world_from_object = x;
+    state.allowed = scene_.allowedFor(arms);
+    return !context_.inCollision(state);
+  }
+
+  // Every assignment feasible at the current node (with reset_needs_joint_hold, those another
+  // arm can take while an arriving assignment still holds): a regrasp point (Koga et al. §3.2).
   bool resetHere() {
     PathNode& node = nodes_.back();
     if (node.reset || !settings_.reset_lists) return false;
@@ -275,32 +311,49 @@ class Search {
                .first;
     const std::vector<PosedAssignment>& all = it->second;
     if (all.size() <= node.list.size()) return false;  // nothing new to switch to
+    std::vector<PathEntry> list;
+    for (const PosedAssignment& p : all) {
+      bool joins = !settings_.reset_needs_joint_hold;
+      for (std::size_t e = 0; e < node.list.size() && !joins; ++e)
+        joins = holdTogether(node.list[e].posed, p, node.world_from_object);
+      if (joins) list.push_back({p, -1, false});
+    }
+    if (list.empty()) return false;  // no regrasp could reach any of them here
     node.arriving = std::move(node.list);
-    node.list.clear();
-    for (const PosedAssignment& p : all) node.list.push_back({p, -1, false});
+    node.list = std::move(list);
     node.reset = true;
     return true;
   }
 
-  // Straight to the exact goal in steps of at most one cell, every step pruned.
+  // The distance between two object poses as ObjectPoseSpace measures it, the rotation by its
+  // angle (rotation vectors of one rotation differ across the angle-pi boundary).
+  double poseDistance(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) const {
+    return (a.translation() - b.translation()).norm() +
+           space_->objectRadius() * Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle();
+  }
+
+  // Straight to the current target in steps of at most one cell, every step pruned. The node at
+  // an intermediate target gets its lattice key, so that the search goes on from it.
   bool tryGoal() {
     const Key& here = path_.back();
     if (goal_tried_.count(here)) return false;
+    const Eigen::Isometry3d& target = targets_[target_];
     const Eigen::Isometry3d from = nodes_.back().world_from_object;
-    const Eigen::VectorXd a = ObjectPoseSpace::configuration(from);
-    const Eigen::VectorXd b = ObjectPoseSpace::configuration(goal_);
-    const double d = space_->distance(a, b);
+    // Rotation vectors' distance where it is short (as before targets), else the angle's.
+    double d = space_->distance(ObjectPoseSpace::configuration(from),
+                                ObjectPoseSpace::configuration(target));
+    if (d > 3.0 * settings_.cell_m) d = poseDistance(from, target);
     if (d > 3.0 * settings_.cell_m) return false;
     goal_tried_.insert(here);
     const int steps = std::max(1, static_cast<int>(std::ceil(d / settings_.cell_m)));
-    const Eigen::Quaterniond qa(from.linear()), qb(goal_.linear());
+    const Eigen::Quaterniond qa(from.linear()), qb(target.linear());
     const std::size_t saved = nodes_.size();
     for (int s = 1; s <= steps; ++s) {
       const double t = static_cast<double>(s) / steps;
       Eigen::Isometry3d x = Eigen::Isometry3d::Identity();
       x.linear() = qa.slerp(t, qb).toRotationMatrix();
-      x.translation() = (1 - t) * from.translation() + t * goal_.translation();
-      if (s == steps) x = goal_;
+      x.translation() = (1 - t) * from.translation() + t * target.translation();
+      if (s == steps) x = target;
       if (!poseValid(x) || !swivelContinuous(nodes_.back().world_from_object, x)) break;
       std::vector<PathEntry> list = prune(nodes_.back(), nullptr, x);
       if (list.empty()) break;
@@ -308,8 +361,12 @@ class Search {
       node.world_from_object = x;
       node.list = std::move(list);
       nodes_.push_back(std::move(node));
-      path_.push_back(Key(6, std::numeric_limits<int>::min() + s));  // off the lattice
-      if (s == steps) return true;
+      const bool last = s == steps;
+      if (last && target_ + 1 < targets_.size())
+        path_.push_back(target_keys_[target_]);
+      else
+        path_.push_back(Key(6, std::numeric_limits<int>::min() + s));  // off the lattice
+      if (last) return true;
     }
     truncate(saved);
     return false;
@@ -367,7 +424,146 @@ class Search {
         "object path: time limit reached after " + std::to_string(clock_.iterations()) + " moves");
   }
 
+  // The potentials of target i (NF2 of each control point to its place there).
+  void setTarget(std::size_t i) {
+    target_ = i;
+    fields_.clear();
+    for (const Eigen::Vector3d& point : rpp_->controlPoints())
+      fields_.push_back(computeNf2(rpp_->grid(), rpp_->field(),
+                                   nearestFreeCell(rpp_->grid(), targets_[i] * point)));
+    potential_.clear();
+    goal_tried_.clear();
+  }
+
+  // The lattice key nearest pose x, its rotation vector the one of x's two nearest `near`.
+  Key keyNear(const Eigen::Isometry3d& x, const Eigen::VectorXd& near) const {
+    Eigen::VectorXd q = ObjectPoseSpace::configuration(x);
+    const double angle = q.tail<3>().norm();
+    if (angle > 1e-9) {
+      const Eigen::Vector3d other = q.tail<3>() * ((angle - 2 * kPi) / angle);
+      if ((other - near.tail<3>()).norm() < (q.tail<3>() - near.tail<3>()).norm())
+        q.tail<3>() = other;
+    }
+    Key k(6);
+    for (int i = 0; i < 6; ++i)
+      k[i] = static_cast<int>(std::lround((q[i] - start_q_[i]) / step_[i]));
+    return k;
+  }
+  Eigen::VectorXd lattice(const Key& k) const {
+    Eigen::VectorXd q = start_q_;
+    for (int i = 0; i < 6; ++i) q[i] += k[i] * step_[i];
+    return q;
+  }
+
+  // Intermediate targets of a turn larger than settings_.max_turn_rad (the potentials of three
+  // control points have deep minima with the object's centre at the goal and the object not yet
+  // turned: a half turn makes the end point's grid distance grow before it shrinks): equal
+  // turns about the axis of start -> goal, `way` -1 the other way round, each on the lattice
+  // and moved to the nearest lattice position where the object is clear and some assignment is
+  // feasible. False where some intermediate pose has no such position within the margin.
+  bool turnTargets(int way, std::vector<Eigen::Isometry3d>& targets, std::vector<Key>& keys) {
+    targets.clear();
+    keys.clear();
+    const Eigen::AngleAxisd turn(goal_.linear() * start_.linear().transpose());
+    double angle = turn.angle();
+    Eigen::Vector3d axis = turn.axis();
+    if (way < 0) {
+      angle = 2 * kPi - angle;
+      axis = -axis;
+    }
+    const int pieces = settings_.max_turn_rad > 0
+                           ? static_cast<int>(std::ceil(angle / settings_.max_turn_rad - 1e-9))
+                           : 1;
+    Eigen::VectorXd near = start_q_;
+    const int reach = static_cast<int>(std::ceil(settings_.workspace_margin_m / settings_.cell_m));
+    for (int i = 1; i < pieces; ++i) {
+      const double t = static_cast<double>(i) / pieces;
+      Eigen::Isometry3d x = Eigen::Isometry3d::Identity();
+      x.linear() = Eigen::AngleAxisd(t * angle, axis).toRotationMatrix() * start_.linear();
+      x.translation() = (1 - t) * start_.translation() + t * goal_.translation();
+      const Key centre = keyNear(x, near);
+      // Lattice positions within the margin of the interpolated one, nearest first.
+      std::vector<std::pair<int, Key>> around;
+      for (int dx = -reach; dx <= reach; ++dx)
+        for (int dy = -reach; dy <= reach; ++dy)
+          for (int dz = -reach; dz <= reach; ++dz) {
+            const int d2 = dx * dx + dy * dy + dz * dz;
+            if (d2 > reach * reach) continue;
+            Key k = centre;
+            k[0] += dx;
+            k[1] += dy;
+            k[2] += dz;
+            around.push_back({d2, k});
+          }
+      std::stable_sort(around.begin(), around.end(),
+                       [](const auto& a, const auto& b) { return a.first < b.first; });
+      bool found = false;
+      for (const auto& [d2, k] : around) {
+        if (clock_.tick()) return false;
+        if (!cellValid(k) || !clearOfGrid(pose(k))) continue;
+        if (fullList(k).empty()) continue;
+        targets.push_back(pose(k));
+        keys.push_back(k);
+        near = lattice(k);
+        found = true;
+        break;
+      }
+      if (!found) return false;
+    }
+    targets.push_back(goal_);
+    return true;
+  }
+
+  // Every control point at least two cells from the grid's obstacles: each potential then has
+  // its minimum at the point's own place (a goal cell in an obstacle moves to the nearest free
+  // cell, which may lie on the obstacle's far side).
+  bool clearOfGrid(const Eigen::Isometry3d& x) const {
+    for (const Eigen::Vector3d& point : rpp_->controlPoints()) {
+      const Cell c = rpp_->grid().cellAt(x * point);
+      if (!rpp_->grid().inside(c) || rpp_->field().distance[rpp_->grid().index(c)] < 2)
+        return false;
+    }
+    return true;
+  }
+
+  // Every assignment feasible at a lattice cell (cached).
+  const std::vector<PosedAssignment>& fullList(const Key& k) {
+    auto it = full_.find(k);
+    if (it == full_.end())
+      it = full_.emplace(k, assigner_.enumerate(context_, pose(k), nullptr, &ik_calls_)).first;
+    return it->second;
+  }
+
+  // The search through each turn's targets in order; the other way round where the first fails.
   Status search() {
+    const PathNode first = nodes_.front();
+    Status status;
+    for (int way : {1, -1}) {
+      const Eigen::AngleAxisd turn(goal_.linear() * start_.linear().transpose());
+      if (way < 0 && !(settings_.max_turn_rad > 0 && turn.angle() > kPi - settings_.max_turn_rad))
+        break;  // only a near half turn is tried both ways
+      path_.assign(1, Key(6, 0));
+      nodes_.assign(1, first);
+      if (!turnTargets(way, targets_, target_keys_)) {
+        if (clock_.expired()) return timeout();
+        status = Status::failure(StatusCode::kNoSolution,
+                                 "object path: no clear, graspable pose for the object part way "
+                                 "through its turn");
+        continue;
+      }
+      status = Status::success();
+      for (std::size_t i = 0; i < targets_.size() && status.ok(); ++i) {
+        setTarget(i);
+        status = searchTarget(path_.size());
+      }
+      if (status.ok() || status.code == StatusCode::kTimeout) return status;
+    }
+    return status;
+  }
+
+  // RPP from the path's end to the current target; backtracks keep the first `floor` nodes.
+  Status searchTarget(std::size_t floor) {
+    int backtracks = 0;
     if (!std::isfinite(potential(path_.back())))
       return Status::failure(StatusCode::kNoSolution,
                              "object path: the start lies outside the goal's potential field (no "
@@ -392,13 +588,14 @@ class Search {
       }
       truncate(saved);
       if (++failures < settings_.escape_attempts) continue;
-      if (++backtracks_ > settings_.backtrack_limit)
+      ++backtracks_;
+      if (++backtracks > settings_.backtrack_limit)
         return Status::failure(StatusCode::kNoSolution,
                                "object path: backtrack limit (" +
                                    std::to_string(settings_.backtrack_limit) +
                                    ") reached without reaching the goal");
-      const auto back =
-          static_cast<std::size_t>(rng_.uniformInt(0, static_cast<std::int64_t>(path_.size()) - 1));
+      const auto back = static_cast<std::size_t>(rng_.uniformInt(
+          static_cast<std::int64_t>(floor) - 1, static_cast<std::int64_t>(path_.size()) - 1));
       truncate(back + 1);
       outcome = randomWalk(settings_.max_random_walk_steps);
       if (outcome == Outcome::kMinimum) outcome = descend();
@@ -419,7 +616,10 @@ class Search {
   Eigen::Vector3d lower_, upper_;
   std::unique_ptr<ObjectPoseSpace> space_;
   std::unique_ptr<ObjectRpp> rpp_;
-  std::vector<NavigationFunction> fields_;
+  std::vector<NavigationFunction> fields_;  // the current target's
+  std::vector<Eigen::Isometry3d> targets_;  // intermediate targets of a turn, then the goal
+  std::vector<Key> target_keys_;            // the intermediate targets' lattice keys
+  std::size_t target_ = 0;
   Eigen::VectorXd step_, start_q_;
   std::vector<Key> path_;
   std::vector<PathNode> nodes_;
@@ -432,6 +632,8 @@ class Search {
   std::set<Key> goal_tried_;
   std::int64_t backtracks_ = 0;
   std::int64_t ik_calls_ = 0;
+  CarryContinuity carry_;
+  std::vector<CarryState> scratch_;
 };
 
 }  // namespace

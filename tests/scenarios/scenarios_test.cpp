@@ -37,8 +37,9 @@ int countKind(const planner::ManipulationPlan& plan, planner::SegmentKind kind) 
 }
 
 // Plans and validates; returns the plan for scenario-specific checks.
-PlannedShot planAndValidate(const fs::path& script, std::uint64_t seed = 1) {
-  PlannedShot planned = planShot(script, seed, kTimeLimitS);
+PlannedShot planAndValidate(const fs::path& script, std::uint64_t seed = 1,
+                            double time_limit_s = kTimeLimitS) {
+  PlannedShot planned = planShot(script, seed, time_limit_s);
   EXPECT_TRUE(planned.plan.status.ok()) << planned.plan.status.message;
   if (planned.plan.status.ok()) {
     const validation::PlanValidator validator(planned.problem);
@@ -196,12 +197,32 @@ TEST(Scenario, DISABLED_ChessBox) {
   EXPECT_TRUE(three_arm);
 }
 
-// NOT YET SOLVED (disabled, see docs/manipulation.md "Status"): the shipped scene puts the
-// object out of the seated human's reach (no feasible start grasp).
-TEST(Scenario, DISABLED_BarSwap) {
-  const PlannedShot planned = planAndValidate(kTasks / "bar_swap.yaml");
-  // The ends are exchanged through a grasp at the centre (bar.grasps.yaml families).
+// The bar swap (Koga et al. §3.2): the bar is turned end for end, its red grip going from the
+// human's left (+Y) to his right (-Y). No one grasp carries it through the half turn, so the
+// plan regrasps: a hand takes the bar while the other still holds it, then the other lets go.
+// The validator checks every instant (held or resting, drift <= 0.5 mm, no collision); here:
+// at least one regrasp, someone holding during every regrasp and transfer, both hands used,
+// and the bar's axis (object +X, the red grip's side) ending along -Y within 1 degree
+// (cos 1 deg = 0.99985; the goal site is exact). Slow: 42-51 s of CPU (11 segments, 3
+// regrasps), 56-128 s of wall-clock on 2 loaded cores, hence its own limit, out of reach.
+TEST(Scenario, BarSwap) {
+  const PlannedShot planned = planAndValidate(kTasks / "bar_swap.yaml", 1, 400.0);
+  ASSERT_TRUE(planned.plan.status.ok());
   EXPECT_GE(planned.plan.stats.regrasps, 1);
+  EXPECT_GE(countKind(planned.plan, planner::SegmentKind::kRegrasp), 1);
+  std::set<int> hands;
+  for (const planner::PlanSegment& seg : planned.plan.segments) {
+    if (seg.kind != planner::SegmentKind::kRegrasp && seg.kind != planner::SegmentKind::kTransfer)
+      continue;
+    ASSERT_FALSE(seg.holds.empty());
+    EXPECT_FALSE(seg.holds.front().holders.empty()) << "a regrasp or transfer with no hand holding";
+    for (const planner::ArmGrasp& h : seg.holds.front().holders)
+      hands.insert(h.mechanism * 100 + h.arm);
+  }
+  EXPECT_EQ(hands.size(), 2u) << "the bar should pass from one hand to the other";
+  const planner::PlanSegment& last = planned.plan.segments.back();
+  const Eigen::Isometry3d end = last.path.back().world_from_object[0];
+  EXPECT_LT(end.linear().col(0).y(), -0.99985);
 }
 
 // A hand-over (issue 10): the human takes the mug off the table and gives it to the robot
