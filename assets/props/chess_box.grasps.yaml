@@ -3,1199 +3,1559 @@ object: chess_box
 asset: chess_box.glb
 frame: object frame, Z up, X forward, origin at the bottom centre of the bounding box, metres
 poses: object_from_effector; left_hand/right_hand = that hand bone's frame (../human/human.rig.yaml), gripper = link 'tool' of ../robots/arm6/arm6.urdf
-rule: "two_arm: palms on opposite faces (4 ordered face pairs x 7 station pairs x thumb tilt -30/0/+30 deg); three_arm: palms on the long faces (2 orders x 3 stations x 3 tilts) x the gripper on an end handle (2 ends x 3 stations x from outside/above)"
-counts: {total: 408, one_arm: 0, two_arm: 84, three_arm: 324}
+rule: "palms 1.2 cm above the faces' mid-height; two_arm: palms on opposite faces, both at the middle station (the line between them crosses the centre), 4 ordered face pairs x thumb tilt -30/0/+30 deg; three_arm: palms on the long faces (2 orders x 3 stations x 3 tilts) x the gripper on an end handle (2 ends x 3 stations x from outside/above)"
+counts: {total: 336, one_arm: 0, two_arm: 12, three_arm: 324}
 grasps:
   - id: 0
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [-0.165429, 0.172663, 0.017191]
+        position: [-0.041679, 0.172663, 0.029191]
         orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.168673, -0.172663, 0.067191]
+        position: [-0.044923, -0.172663, 0.079191]
         orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
   - id: 1
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [-0.17375, 0.172663, 0.041756]
+        position: [-0.05, 0.172663, 0.053756]
         orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.17375, -0.172663, 0.041756]
+        position: [-0.05, -0.172663, 0.053756]
         orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 2
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [-0.168673, 0.172663, 0.067191]
+        position: [-0.044923, 0.172663, 0.079191]
         orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [-0.165429, -0.172663, 0.017191]
+        position: [-0.041679, -0.172663, 0.029191]
         orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 3
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [-0.041679, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [-0.044923, -0.172663, 0.067191]
+        position: [0.041679, -0.172663, 0.029191]
         orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.044923, 0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
   - id: 4
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [-0.05, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [-0.05, -0.172663, 0.041756]
+        position: [0.05, -0.172663, 0.053756]
         orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [0.05, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 5
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [-0.044923, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-      - effector: right_hand
-        position: [-0.041679, -0.172663, 0.017191]
+        position: [0.044923, -0.172663, 0.079191]
         orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
+      - effector: right_hand
+        position: [0.041679, 0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 6
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [0.082071, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [0.278, 0.043301, 0.032]
+        orientation_wxyz: [0.183012702, 0.683012702, 0.183012702, 0.683012702]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.165, indexDistal: 0, middleProximal: 1.1213, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.8975, ringProximal: 0.5938, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.59, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.078827, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [-0.278, 0.043301, 0.082]
+        orientation_wxyz: [0.683012702, 0.183012702, -0.683012702, -0.183012702]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4888, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.4875, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.665, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.9163, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.33}
   - id: 7
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [0.07375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [0.277651, 0.05, 0.057]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4894, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.4838, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.4997, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.5844, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.07375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [-0.277651, 0.05, 0.057]
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4894, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.4838, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.4997, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.5844, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 8
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [0.078827, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [0.278, 0.043301, 0.082]
+        orientation_wxyz: [0.183012702, -0.683012702, 0.183012702, -0.683012702]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4888, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.4875, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.665, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.9163, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.33}
       - effector: right_hand
-        position: [0.082071, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [-0.278, 0.043301, 0.032]
+        orientation_wxyz: [0.683012702, -0.183012702, -0.683012702, 0.183012702]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.165, indexDistal: 0, middleProximal: 1.1213, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.8975, ringProximal: 0.5938, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.59, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 9
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [-0.165429, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [-0.278, -0.043301, 0.032]
+        orientation_wxyz: [0.683012702, 0.183012702, -0.683012702, -0.183012702]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.165, indexDistal: 0, middleProximal: 1.1213, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.8975, ringProximal: 0.5938, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.59, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.044923, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [0.278, -0.043301, 0.082]
+        orientation_wxyz: [0.183012702, 0.683012702, 0.183012702, 0.683012702]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4888, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.4875, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.665, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.9163, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.33}
   - id: 10
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [-0.17375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [-0.277651, -0.05, 0.057]
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4894, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.4838, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.4997, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.5844, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.05, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [0.277651, -0.05, 0.057]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4894, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.4838, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.4997, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.5844, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 11
     class: two_arm
     family: two_hand_squeeze
     effectors:
       - effector: left_hand
-        position: [-0.168673, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [-0.278, -0.043301, 0.082]
+        orientation_wxyz: [0.683012702, -0.183012702, -0.683012702, 0.183012702]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4888, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.4875, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.665, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.9163, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.33}
       - effector: right_hand
-        position: [-0.041679, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [0.278, -0.043301, 0.032]
+        orientation_wxyz: [0.183012702, -0.683012702, 0.183012702, -0.683012702]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.165, indexDistal: 0, middleProximal: 1.1213, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.8975, ringProximal: 0.5938, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.59, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
   - id: 12
-    class: two_arm
-    family: two_hand_squeeze
+    class: three_arm
+    family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.041679, 0.172663, 0.017191]
+        position: [-0.165429, 0.172663, 0.029191]
         orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.168673, -0.172663, 0.067191]
+        position: [-0.168673, -0.172663, 0.079191]
         orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
+      - effector: gripper
+        position: [0.255, -0.02, 0.045]
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1875}
   - id: 13
-    class: two_arm
-    family: two_hand_squeeze
+    class: three_arm
+    family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.05, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [-0.165429, 0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.17375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [-0.168673, -0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
+      - effector: gripper
+        position: [0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 14
-    class: two_arm
-    family: two_hand_squeeze
+    class: three_arm
+    family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.044923, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [-0.165429, 0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.165429, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [-0.168673, -0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
+      - effector: gripper
+        position: [0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 15
-    class: two_arm
-    family: two_hand_squeeze
+    class: three_arm
+    family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.041679, 0.172663, 0.017191]
+        position: [-0.165429, 0.172663, 0.029191]
         orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.078827, -0.172663, 0.067191]
+        position: [-0.168673, -0.172663, 0.079191]
         orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
+      - effector: gripper
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        posture: closed_0.23rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1213}
   - id: 16
-    class: two_arm
-    family: two_hand_squeeze
+    class: three_arm
+    family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.05, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [-0.165429, 0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.07375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [-0.168673, -0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
+      - effector: gripper
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 17
-    class: two_arm
-    family: two_hand_squeeze
+    class: three_arm
+    family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.044923, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [-0.165429, 0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.082071, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [-0.168673, -0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
+      - effector: gripper
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 18
-    class: two_arm
-    family: two_hand_squeeze
+    class: three_arm
+    family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.082071, 0.172663, 0.017191]
+        position: [-0.165429, 0.172663, 0.029191]
         orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.044923, -0.172663, 0.067191]
+        position: [-0.168673, -0.172663, 0.079191]
         orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
+      - effector: gripper
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1875, finger3_joint: 0.1213}
   - id: 19
-    class: two_arm
-    family: two_hand_squeeze
+    class: three_arm
+    family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.07375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [-0.165429, 0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.05, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [-0.168673, -0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
+      - effector: gripper
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 20
-    class: two_arm
-    family: two_hand_squeeze
+    class: three_arm
+    family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.078827, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [-0.165429, 0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.041679, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [-0.168673, -0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
+      - effector: gripper
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 21
-    class: two_arm
-    family: two_hand_squeeze
+    class: three_arm
+    family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.082071, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [-0.078827, 0.172663, 0.067191]
+        position: [-0.165429, 0.172663, 0.029191]
         orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [-0.168673, -0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
+      - effector: gripper
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1875, finger3_joint: 0.1213}
   - id: 22
-    class: two_arm
-    family: two_hand_squeeze
+    class: three_arm
+    family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.07375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [-0.165429, 0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.07375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [-0.168673, -0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
+      - effector: gripper
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 23
-    class: two_arm
-    family: two_hand_squeeze
+    class: three_arm
+    family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.078827, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [-0.165429, 0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.082071, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [-0.168673, -0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
+      - effector: gripper
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 24
-    class: two_arm
-    family: two_hand_squeeze
+    class: three_arm
+    family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.041679, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [0.044923, 0.172663, 0.067191]
+        position: [-0.165429, 0.172663, 0.029191]
         orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [-0.168673, -0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
+      - effector: gripper
+        position: [-0.255, 0, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.23rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1213}
   - id: 25
-    class: two_arm
-    family: two_hand_squeeze
+    class: three_arm
+    family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.05, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [-0.165429, 0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.05, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [-0.168673, -0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
+      - effector: gripper
+        position: [-0.255, 0, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 26
-    class: two_arm
-    family: two_hand_squeeze
+    class: three_arm
+    family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.044923, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [-0.165429, 0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.041679, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [-0.168673, -0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
+      - effector: gripper
+        position: [-0.255, 0, 0.045]
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 27
-    class: two_arm
-    family: two_hand_squeeze
+    class: three_arm
+    family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.165429, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [0.168673, 0.172663, 0.067191]
+        position: [-0.165429, 0.172663, 0.029191]
         orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [-0.168673, -0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
+      - effector: gripper
+        position: [-0.255, 0.02, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1875}
   - id: 28
-    class: two_arm
-    family: two_hand_squeeze
+    class: three_arm
+    family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.17375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [-0.165429, 0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.17375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [-0.168673, -0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
+      - effector: gripper
+        position: [-0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 29
-    class: two_arm
-    family: two_hand_squeeze
+    class: three_arm
+    family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.168673, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [-0.165429, 0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.165429, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [-0.168673, -0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
+      - effector: gripper
+        position: [-0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 30
-    class: two_arm
-    family: two_hand_squeeze
+    class: three_arm
+    family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.082071, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [-0.17375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.044923, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [-0.17375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, -0.02, 0.045]
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1875}
   - id: 31
-    class: two_arm
-    family: two_hand_squeeze
+    class: three_arm
+    family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.07375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [0.05, 0.172663, 0.041756]
+        position: [-0.17375, 0.172663, 0.053756]
         orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [-0.17375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 32
-    class: two_arm
-    family: two_hand_squeeze
+    class: three_arm
+    family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.078827, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [-0.17375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.041679, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [-0.17375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 33
-    class: two_arm
-    family: two_hand_squeeze
+    class: three_arm
+    family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.041679, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [-0.17375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.078827, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [-0.17375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        posture: closed_0.23rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1213}
   - id: 34
-    class: two_arm
-    family: two_hand_squeeze
+    class: three_arm
+    family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.05, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [-0.07375, 0.172663, 0.041756]
+        position: [-0.17375, 0.172663, 0.053756]
         orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [-0.17375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 35
-    class: two_arm
-    family: two_hand_squeeze
+    class: three_arm
+    family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.044923, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [-0.17375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.082071, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [-0.17375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 36
-    class: two_arm
-    family: two_hand_squeeze
+    class: three_arm
+    family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.041679, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [-0.17375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.168673, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [-0.17375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1875, finger3_joint: 0.1213}
   - id: 37
-    class: two_arm
-    family: two_hand_squeeze
+    class: three_arm
+    family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.05, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [0.17375, 0.172663, 0.041756]
+        position: [-0.17375, 0.172663, 0.053756]
         orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [-0.17375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 38
-    class: two_arm
-    family: two_hand_squeeze
+    class: three_arm
+    family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.044923, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [-0.17375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.165429, 0.172663, 0.017191]
+        position: [-0.17375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
+  - id: 39
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [-0.17375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [-0.17375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1875, finger3_joint: 0.1213}
+  - id: 40
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [-0.17375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [-0.17375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
+  - id: 41
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [-0.17375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [-0.17375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 42
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [-0.17375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [-0.17375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, 0, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.23rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1213}
+  - id: 43
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [-0.17375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [-0.17375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, 0, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 44
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [-0.17375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [-0.17375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, 0, 0.045]
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 45
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [-0.17375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [-0.17375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, 0.02, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1875}
+  - id: 46
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [-0.17375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [-0.17375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 47
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [-0.17375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [-0.17375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
+  - id: 48
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [-0.168673, 0.172663, 0.079191]
         orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-  - id: 39
-    class: two_arm
-    family: two_hand_squeeze
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
+      - effector: right_hand
+        position: [-0.165429, -0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, -0.02, 0.045]
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1875}
+  - id: 49
+    class: three_arm
+    family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.165429, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [-0.168673, 0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [0.044923, 0.172663, 0.067191]
+        position: [-0.165429, -0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
+  - id: 50
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [-0.168673, 0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
+      - effector: right_hand
+        position: [-0.165429, -0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 51
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [-0.168673, 0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
+      - effector: right_hand
+        position: [-0.165429, -0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        posture: closed_0.23rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1213}
+  - id: 52
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [-0.168673, 0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
+      - effector: right_hand
+        position: [-0.165429, -0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 53
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [-0.168673, 0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
+      - effector: right_hand
+        position: [-0.165429, -0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 54
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [-0.168673, 0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
+      - effector: right_hand
+        position: [-0.165429, -0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1875, finger3_joint: 0.1213}
+  - id: 55
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [-0.168673, 0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
+      - effector: right_hand
+        position: [-0.165429, -0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 56
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [-0.168673, 0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
+      - effector: right_hand
+        position: [-0.165429, -0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
+  - id: 57
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [-0.168673, 0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
+      - effector: right_hand
+        position: [-0.165429, -0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1875, finger3_joint: 0.1213}
+  - id: 58
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [-0.168673, 0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
+      - effector: right_hand
+        position: [-0.165429, -0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
+  - id: 59
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [-0.168673, 0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
+      - effector: right_hand
+        position: [-0.165429, -0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 60
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [-0.168673, 0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
+      - effector: right_hand
+        position: [-0.165429, -0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, 0, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.23rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1213}
+  - id: 61
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [-0.168673, 0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
+      - effector: right_hand
+        position: [-0.165429, -0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, 0, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 62
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [-0.168673, 0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
+      - effector: right_hand
+        position: [-0.165429, -0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, 0, 0.045]
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 63
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [-0.168673, 0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
+      - effector: right_hand
+        position: [-0.165429, -0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, 0.02, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1875}
+  - id: 64
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [-0.168673, 0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
+      - effector: right_hand
+        position: [-0.165429, -0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 65
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [-0.168673, 0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
+      - effector: right_hand
+        position: [-0.165429, -0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: gripper
+        position: [-0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
+  - id: 66
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [-0.041679, 0.172663, 0.029191]
         orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-  - id: 40
-    class: two_arm
-    family: two_hand_squeeze
-    effectors:
-      - effector: left_hand
-        position: [0.17375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.05, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [-0.044923, -0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-  - id: 41
-    class: two_arm
-    family: two_hand_squeeze
-    effectors:
-      - effector: left_hand
-        position: [0.168673, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-      - effector: right_hand
-        position: [0.041679, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-  - id: 42
-    class: two_arm
-    family: two_hand_squeeze
-    effectors:
-      - effector: left_hand
-        position: [0.276565, -0.039199, 0.02]
-        orientation_wxyz: [0.183012702, 0.683012702, 0.183012702, 0.683012702]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.2913, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.615, middleProximal: 0.8213, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.085, ringProximal: 0.8588, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.0325, littleProximal: 0.895, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.59}
-      - effector: right_hand
-        position: [-0.276546, -0.039199, 0.07]
-        orientation_wxyz: [0.683012702, 0.183012702, -0.683012702, -0.183012702]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0563, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.955, middleProximal: 0.895, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1025, ringProximal: 0.8425, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.015, littleProximal: 1.2013, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.535}
-  - id: 43
-    class: two_arm
-    family: two_hand_squeeze
-    effectors:
-      - effector: left_hand
-        position: [0.275743, -0.0325, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.9588, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.07, middleProximal: 0.9788, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.105, ringProximal: 0.8919, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.0788, littleProximal: 0.7694, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [-0.275743, -0.0325, 0.045]
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
+      - effector: gripper
+        position: [0.255, -0.02, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.9588, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.07, middleProximal: 0.9788, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.105, ringProximal: 0.8919, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.0788, littleProximal: 0.7694, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-  - id: 44
-    class: two_arm
-    family: two_hand_squeeze
-    effectors:
-      - effector: left_hand
-        position: [0.276546, -0.039199, 0.07]
-        orientation_wxyz: [0.183012702, -0.683012702, 0.183012702, -0.683012702]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0563, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.955, middleProximal: 0.895, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1025, ringProximal: 0.8425, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.015, littleProximal: 1.2013, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.535}
-      - effector: right_hand
-        position: [-0.276565, -0.039199, 0.02]
-        orientation_wxyz: [0.683012702, -0.183012702, -0.683012702, 0.183012702]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.2913, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.615, middleProximal: 0.8213, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.085, ringProximal: 0.8588, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.0325, littleProximal: 0.895, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.59}
-  - id: 45
-    class: two_arm
-    family: two_hand_squeeze
-    effectors:
-      - effector: left_hand
-        position: [0.280732, 0.041825, 0.017443]
-        orientation_wxyz: [0.198266891, 0.739942112, 0.166365675, 0.620885153]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5113, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.555, middleProximal: 0.985, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.23, ringProximal: 0.515, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.5269, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [-0.278, 0.043301, 0.07]
-        orientation_wxyz: [0.683012702, 0.183012702, -0.683012702, -0.183012702]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4888, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.5713, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.8588, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.955, littleProximal: 1.2125, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.4925}
-  - id: 46
-    class: two_arm
-    family: two_hand_squeeze
-    effectors:
-      - effector: left_hand
-        position: [0.278, 0.05, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4888, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.4875, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.5044, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.59, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [-0.278, 0.05, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4888, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.4875, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.5044, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.59, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-  - id: 47
-    class: two_arm
-    family: two_hand_squeeze
-    effectors:
-      - effector: left_hand
-        position: [0.278, 0.043301, 0.07]
-        orientation_wxyz: [0.183012702, -0.683012702, 0.183012702, -0.683012702]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4888, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.5713, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.8588, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.955, littleProximal: 1.2125, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.4925}
-      - effector: right_hand
-        position: [-0.280732, 0.041825, 0.017443]
-        orientation_wxyz: [0.620885153, -0.166365675, -0.739942112, 0.198266891]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5113, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.555, middleProximal: 0.985, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.23, ringProximal: 0.515, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.5269, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-  - id: 48
-    class: two_arm
-    family: two_hand_squeeze
-    effectors:
-      - effector: left_hand
-        position: [0.276546, 0.125801, 0.02]
-        orientation_wxyz: [0.183012702, 0.683012702, 0.183012702, 0.683012702]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.2913, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.615, middleProximal: 0.7963, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.05, ringProximal: 0.4856, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.07, littleSpread: 0, littleIntermediate: 0.0675, littleDistal: 0.2598}
-      - effector: right_hand
-        position: [-0.276546, 0.125801, 0.07]
-        orientation_wxyz: [0.683012702, 0.183012702, -0.683012702, -0.183012702]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2675, indexSpread: 0, indexIntermediate: 0.4194, indexDistal: 0, middleProximal: 0.5575, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.8425, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.015, littleProximal: 1.2013, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.535}
-  - id: 49
-    class: two_arm
-    family: two_hand_squeeze
-    effectors:
-      - effector: left_hand
-        position: [0.275743, 0.1325, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4606, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.13, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.105, ringProximal: 0.3375, ringSpread: 0, ringIntermediate: 0.2737, ringDistal: 0, littleProximal: 0.5538, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [-0.275743, 0.1325, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4606, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.13, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.105, ringProximal: 0.3375, ringSpread: 0, ringIntermediate: 0.2737, ringDistal: 0, littleProximal: 0.5538, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-  - id: 50
-    class: two_arm
-    family: two_hand_squeeze
-    effectors:
-      - effector: left_hand
-        position: [0.276546, 0.125801, 0.07]
-        orientation_wxyz: [0.183012702, -0.683012702, 0.183012702, -0.683012702]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2675, indexSpread: 0, indexIntermediate: 0.4194, indexDistal: 0, middleProximal: 0.5575, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.8425, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.015, littleProximal: 1.2013, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.535}
-      - effector: right_hand
-        position: [-0.276546, 0.125801, 0.02]
-        orientation_wxyz: [0.683012702, -0.183012702, -0.683012702, 0.183012702]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.2913, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.615, middleProximal: 0.7963, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.05, ringProximal: 0.4856, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.07, littleSpread: 0, littleIntermediate: 0.0675, littleDistal: 0.2598}
-  - id: 51
-    class: two_arm
-    family: two_hand_squeeze
-    effectors:
-      - effector: left_hand
-        position: [0.276565, -0.039199, 0.02]
-        orientation_wxyz: [0.183012702, 0.683012702, 0.183012702, 0.683012702]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.2913, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.615, middleProximal: 0.8213, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.085, ringProximal: 0.8588, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.0325, littleProximal: 0.895, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.59}
-      - effector: right_hand
-        position: [-0.278, 0.043301, 0.07]
-        orientation_wxyz: [0.683012702, 0.183012702, -0.683012702, -0.183012702]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4888, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.5713, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.8588, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.955, littleProximal: 1.2125, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.4925}
-  - id: 52
-    class: two_arm
-    family: two_hand_squeeze
-    effectors:
-      - effector: left_hand
-        position: [0.275743, -0.0325, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.9588, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.07, middleProximal: 0.9788, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.105, ringProximal: 0.8919, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.0788, littleProximal: 0.7694, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [-0.278, 0.05, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4888, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.4875, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.5044, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.59, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-  - id: 53
-    class: two_arm
-    family: two_hand_squeeze
-    effectors:
-      - effector: left_hand
-        position: [0.276546, -0.039199, 0.07]
-        orientation_wxyz: [0.183012702, -0.683012702, 0.183012702, -0.683012702]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0563, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.955, middleProximal: 0.895, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1025, ringProximal: 0.8425, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.015, littleProximal: 1.2013, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.535}
-      - effector: right_hand
-        position: [-0.280732, 0.041825, 0.017443]
-        orientation_wxyz: [0.620885153, -0.166365675, -0.739942112, 0.198266891]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5113, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.555, middleProximal: 0.985, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.23, ringProximal: 0.515, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.5269, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-  - id: 54
-    class: two_arm
-    family: two_hand_squeeze
-    effectors:
-      - effector: left_hand
-        position: [0.280732, 0.041825, 0.017443]
-        orientation_wxyz: [0.198266891, 0.739942112, 0.166365675, 0.620885153]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5113, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.555, middleProximal: 0.985, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.23, ringProximal: 0.515, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.5269, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [-0.276546, -0.039199, 0.07]
-        orientation_wxyz: [0.683012702, 0.183012702, -0.683012702, -0.183012702]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0563, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.955, middleProximal: 0.895, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1025, ringProximal: 0.8425, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.015, littleProximal: 1.2013, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.535}
-  - id: 55
-    class: two_arm
-    family: two_hand_squeeze
-    effectors:
-      - effector: left_hand
-        position: [0.278, 0.05, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4888, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.4875, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.5044, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.59, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [-0.275743, -0.0325, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.9588, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.07, middleProximal: 0.9788, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.105, ringProximal: 0.8919, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.0788, littleProximal: 0.7694, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-  - id: 56
-    class: two_arm
-    family: two_hand_squeeze
-    effectors:
-      - effector: left_hand
-        position: [0.278, 0.043301, 0.07]
-        orientation_wxyz: [0.183012702, -0.683012702, 0.183012702, -0.683012702]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4888, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.5713, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.8588, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.955, littleProximal: 1.2125, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.4925}
-      - effector: right_hand
-        position: [-0.276565, -0.039199, 0.02]
-        orientation_wxyz: [0.683012702, -0.183012702, -0.683012702, 0.183012702]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.2913, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.615, middleProximal: 0.8213, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.085, ringProximal: 0.8588, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.0325, littleProximal: 0.895, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.59}
-  - id: 57
-    class: two_arm
-    family: two_hand_squeeze
-    effectors:
-      - effector: left_hand
-        position: [0.280732, 0.041825, 0.017443]
-        orientation_wxyz: [0.198266891, 0.739942112, 0.166365675, 0.620885153]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5113, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.555, middleProximal: 0.985, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.23, ringProximal: 0.515, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.5269, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [-0.276546, 0.125801, 0.07]
-        orientation_wxyz: [0.683012702, 0.183012702, -0.683012702, -0.183012702]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2675, indexSpread: 0, indexIntermediate: 0.4194, indexDistal: 0, middleProximal: 0.5575, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.8425, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.015, littleProximal: 1.2013, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.535}
-  - id: 58
-    class: two_arm
-    family: two_hand_squeeze
-    effectors:
-      - effector: left_hand
-        position: [0.278, 0.05, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4888, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.4875, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.5044, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.59, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [-0.275743, 0.1325, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4606, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.13, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.105, ringProximal: 0.3375, ringSpread: 0, ringIntermediate: 0.2737, ringDistal: 0, littleProximal: 0.5538, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-  - id: 59
-    class: two_arm
-    family: two_hand_squeeze
-    effectors:
-      - effector: left_hand
-        position: [0.278, 0.043301, 0.07]
-        orientation_wxyz: [0.183012702, -0.683012702, 0.183012702, -0.683012702]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4888, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.5713, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.8588, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.955, littleProximal: 1.2125, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.4925}
-      - effector: right_hand
-        position: [-0.276546, 0.125801, 0.02]
-        orientation_wxyz: [0.683012702, -0.183012702, -0.683012702, 0.183012702]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.2913, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.615, middleProximal: 0.7963, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.05, ringProximal: 0.4856, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.07, littleSpread: 0, littleIntermediate: 0.0675, littleDistal: 0.2598}
-  - id: 60
-    class: two_arm
-    family: two_hand_squeeze
-    effectors:
-      - effector: left_hand
-        position: [0.276546, 0.125801, 0.02]
-        orientation_wxyz: [0.183012702, 0.683012702, 0.183012702, 0.683012702]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.2913, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.615, middleProximal: 0.7963, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.05, ringProximal: 0.4856, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.07, littleSpread: 0, littleIntermediate: 0.0675, littleDistal: 0.2598}
-      - effector: right_hand
-        position: [-0.278, 0.043301, 0.07]
-        orientation_wxyz: [0.683012702, 0.183012702, -0.683012702, -0.183012702]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4888, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.5713, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.8588, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.955, littleProximal: 1.2125, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.4925}
-  - id: 61
-    class: two_arm
-    family: two_hand_squeeze
-    effectors:
-      - effector: left_hand
-        position: [0.275743, 0.1325, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4606, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.13, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.105, ringProximal: 0.3375, ringSpread: 0, ringIntermediate: 0.2737, ringDistal: 0, littleProximal: 0.5538, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [-0.278, 0.05, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4888, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.4875, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.5044, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.59, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-  - id: 62
-    class: two_arm
-    family: two_hand_squeeze
-    effectors:
-      - effector: left_hand
-        position: [0.276546, 0.125801, 0.07]
-        orientation_wxyz: [0.183012702, -0.683012702, 0.183012702, -0.683012702]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2675, indexSpread: 0, indexIntermediate: 0.4194, indexDistal: 0, middleProximal: 0.5575, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.8425, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.015, littleProximal: 1.2013, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.535}
-      - effector: right_hand
-        position: [-0.280732, 0.041825, 0.017443]
-        orientation_wxyz: [0.620885153, -0.166365675, -0.739942112, 0.198266891]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5113, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.555, middleProximal: 0.985, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.23, ringProximal: 0.515, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.5269, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-  - id: 63
-    class: two_arm
-    family: two_hand_squeeze
-    effectors:
-      - effector: left_hand
-        position: [-0.276546, -0.125801, 0.02]
-        orientation_wxyz: [0.683012702, 0.183012702, -0.683012702, -0.183012702]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.2913, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.615, middleProximal: 0.7963, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.05, ringProximal: 0.4856, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.07, littleSpread: 0, littleIntermediate: 0.0675, littleDistal: 0.2598}
-      - effector: right_hand
-        position: [0.276546, -0.125801, 0.07]
-        orientation_wxyz: [0.183012702, 0.683012702, 0.183012702, 0.683012702]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2675, indexSpread: 0, indexIntermediate: 0.4194, indexDistal: 0, middleProximal: 0.5575, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.8425, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.015, littleProximal: 1.2013, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.535}
-  - id: 64
-    class: two_arm
-    family: two_hand_squeeze
-    effectors:
-      - effector: left_hand
-        position: [-0.275743, -0.1325, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4606, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.13, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.105, ringProximal: 0.3375, ringSpread: 0, ringIntermediate: 0.2737, ringDistal: 0, littleProximal: 0.5538, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [0.275743, -0.1325, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4606, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.13, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.105, ringProximal: 0.3375, ringSpread: 0, ringIntermediate: 0.2737, ringDistal: 0, littleProximal: 0.5538, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-  - id: 65
-    class: two_arm
-    family: two_hand_squeeze
-    effectors:
-      - effector: left_hand
-        position: [-0.276546, -0.125801, 0.07]
-        orientation_wxyz: [0.683012702, -0.183012702, -0.683012702, 0.183012702]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2675, indexSpread: 0, indexIntermediate: 0.4194, indexDistal: 0, middleProximal: 0.5575, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.8425, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.015, littleProximal: 1.2013, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.535}
-      - effector: right_hand
-        position: [0.276546, -0.125801, 0.02]
-        orientation_wxyz: [0.183012702, -0.683012702, 0.183012702, -0.683012702]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.2913, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.615, middleProximal: 0.7963, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.05, ringProximal: 0.4856, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.07, littleSpread: 0, littleIntermediate: 0.0675, littleDistal: 0.2598}
-  - id: 66
-    class: two_arm
-    family: two_hand_squeeze
-    effectors:
-      - effector: left_hand
-        position: [-0.280732, -0.041825, 0.017443]
-        orientation_wxyz: [0.620885153, 0.166365675, -0.739942112, -0.198266891]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5113, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.555, middleProximal: 0.985, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.23, ringProximal: 0.515, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.5269, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [0.278, -0.043301, 0.07]
-        orientation_wxyz: [0.183012702, 0.683012702, 0.183012702, 0.683012702]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4888, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.5713, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.8588, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.955, littleProximal: 1.2125, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.4925}
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1875}
   - id: 67
-    class: two_arm
-    family: two_hand_squeeze
+    class: three_arm
+    family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.278, -0.05, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        position: [-0.041679, 0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4888, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.4875, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.5044, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.59, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.278, -0.05, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        position: [-0.044923, -0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4888, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.4875, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.5044, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.59, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
+      - effector: gripper
+        position: [0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 68
-    class: two_arm
-    family: two_hand_squeeze
+    class: three_arm
+    family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.278, -0.043301, 0.07]
-        orientation_wxyz: [0.683012702, -0.183012702, -0.683012702, 0.183012702]
+        position: [-0.041679, 0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4888, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.5713, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.8588, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.955, littleProximal: 1.2125, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.4925}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.280732, -0.041825, 0.017443]
-        orientation_wxyz: [0.198266891, -0.739942112, 0.166365675, -0.620885153]
+        position: [-0.044923, -0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5113, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.555, middleProximal: 0.985, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.23, ringProximal: 0.515, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.5269, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
+      - effector: gripper
+        position: [0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 69
-    class: two_arm
-    family: two_hand_squeeze
+    class: three_arm
+    family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.276565, 0.039199, 0.02]
-        orientation_wxyz: [0.683012702, 0.183012702, -0.683012702, -0.183012702]
+        position: [-0.041679, 0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.2913, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.615, middleProximal: 0.8213, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.085, ringProximal: 0.8588, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.0325, littleProximal: 0.895, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.59}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.276546, 0.039199, 0.07]
-        orientation_wxyz: [0.183012702, 0.683012702, 0.183012702, 0.683012702]
+        position: [-0.044923, -0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0563, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.955, middleProximal: 0.895, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1025, ringProximal: 0.8425, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.015, littleProximal: 1.2013, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.535}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
+      - effector: gripper
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        posture: closed_0.23rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1213}
   - id: 70
-    class: two_arm
-    family: two_hand_squeeze
+    class: three_arm
+    family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.275743, 0.0325, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        position: [-0.041679, 0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.9588, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.07, middleProximal: 0.9788, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.105, ringProximal: 0.8919, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.0788, littleProximal: 0.7694, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.275743, 0.0325, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        position: [-0.044923, -0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.9588, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.07, middleProximal: 0.9788, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.105, ringProximal: 0.8919, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.0788, littleProximal: 0.7694, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
+      - effector: gripper
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 71
-    class: two_arm
-    family: two_hand_squeeze
+    class: three_arm
+    family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.276546, 0.039199, 0.07]
-        orientation_wxyz: [0.683012702, -0.183012702, -0.683012702, 0.183012702]
+        position: [-0.041679, 0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0563, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.955, middleProximal: 0.895, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1025, ringProximal: 0.8425, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.015, littleProximal: 1.2013, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.535}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.276565, 0.039199, 0.02]
-        orientation_wxyz: [0.183012702, -0.683012702, 0.183012702, -0.683012702]
+        position: [-0.044923, -0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.2913, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.615, middleProximal: 0.8213, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.085, ringProximal: 0.8588, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.0325, littleProximal: 0.895, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.59}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
+      - effector: gripper
+        position: [0.255, 0, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 72
-    class: two_arm
-    family: two_hand_squeeze
+    class: three_arm
+    family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.276546, -0.125801, 0.02]
-        orientation_wxyz: [0.683012702, 0.183012702, -0.683012702, -0.183012702]
+        position: [-0.041679, 0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.2913, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.615, middleProximal: 0.7963, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.05, ringProximal: 0.4856, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.07, littleSpread: 0, littleIntermediate: 0.0675, littleDistal: 0.2598}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.278, -0.043301, 0.07]
-        orientation_wxyz: [0.183012702, 0.683012702, 0.183012702, 0.683012702]
+        position: [-0.044923, -0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4888, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.5713, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.8588, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.955, littleProximal: 1.2125, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.4925}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
+      - effector: gripper
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1875, finger3_joint: 0.1213}
   - id: 73
-    class: two_arm
-    family: two_hand_squeeze
+    class: three_arm
+    family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.275743, -0.1325, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        position: [-0.041679, 0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4606, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.13, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.105, ringProximal: 0.3375, ringSpread: 0, ringIntermediate: 0.2737, ringDistal: 0, littleProximal: 0.5538, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.278, -0.05, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        position: [-0.044923, -0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4888, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.4875, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.5044, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.59, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
+      - effector: gripper
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 74
-    class: two_arm
-    family: two_hand_squeeze
+    class: three_arm
+    family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.276546, -0.125801, 0.07]
-        orientation_wxyz: [0.683012702, -0.183012702, -0.683012702, 0.183012702]
+        position: [-0.041679, 0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2675, indexSpread: 0, indexIntermediate: 0.4194, indexDistal: 0, middleProximal: 0.5575, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.8425, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.015, littleProximal: 1.2013, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.535}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.280732, -0.041825, 0.017443]
-        orientation_wxyz: [0.198266891, -0.739942112, 0.166365675, -0.620885153]
+        position: [-0.044923, -0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5113, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.555, middleProximal: 0.985, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.23, ringProximal: 0.515, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.5269, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
+      - effector: gripper
+        position: [0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 75
-    class: two_arm
-    family: two_hand_squeeze
+    class: three_arm
+    family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.280732, -0.041825, 0.017443]
-        orientation_wxyz: [0.620885153, 0.166365675, -0.739942112, -0.198266891]
+        position: [-0.041679, 0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5113, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.555, middleProximal: 0.985, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.23, ringProximal: 0.515, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.5269, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.276546, -0.125801, 0.07]
-        orientation_wxyz: [0.183012702, 0.683012702, 0.183012702, 0.683012702]
+        position: [-0.044923, -0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2675, indexSpread: 0, indexIntermediate: 0.4194, indexDistal: 0, middleProximal: 0.5575, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.8425, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.015, littleProximal: 1.2013, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.535}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
+      - effector: gripper
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1875, finger3_joint: 0.1213}
   - id: 76
-    class: two_arm
-    family: two_hand_squeeze
+    class: three_arm
+    family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.278, -0.05, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        position: [-0.041679, 0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4888, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.4875, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.5044, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.59, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.275743, -0.1325, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        position: [-0.044923, -0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4606, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.13, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.105, ringProximal: 0.3375, ringSpread: 0, ringIntermediate: 0.2737, ringDistal: 0, littleProximal: 0.5538, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
+      - effector: gripper
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 77
-    class: two_arm
-    family: two_hand_squeeze
+    class: three_arm
+    family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.278, -0.043301, 0.07]
-        orientation_wxyz: [0.683012702, -0.183012702, -0.683012702, 0.183012702]
+        position: [-0.041679, 0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4888, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.5713, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.8588, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.955, littleProximal: 1.2125, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.4925}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.276546, -0.125801, 0.02]
-        orientation_wxyz: [0.183012702, -0.683012702, 0.183012702, -0.683012702]
+        position: [-0.044923, -0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.2913, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.615, middleProximal: 0.7963, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.05, ringProximal: 0.4856, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.07, littleSpread: 0, littleIntermediate: 0.0675, littleDistal: 0.2598}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
+      - effector: gripper
+        position: [-0.255, -0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 78
-    class: two_arm
-    family: two_hand_squeeze
+    class: three_arm
+    family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.280732, -0.041825, 0.017443]
-        orientation_wxyz: [0.620885153, 0.166365675, -0.739942112, -0.198266891]
+        position: [-0.041679, 0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5113, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.555, middleProximal: 0.985, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.23, ringProximal: 0.515, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.5269, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.276546, 0.039199, 0.07]
-        orientation_wxyz: [0.183012702, 0.683012702, 0.183012702, 0.683012702]
+        position: [-0.044923, -0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0563, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.955, middleProximal: 0.895, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1025, ringProximal: 0.8425, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.015, littleProximal: 1.2013, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.535}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
+      - effector: gripper
+        position: [-0.255, 0, 0.045]
+        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        posture: closed_0.23rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1213}
   - id: 79
-    class: two_arm
-    family: two_hand_squeeze
+    class: three_arm
+    family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.278, -0.05, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
+        position: [-0.041679, 0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4888, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.4875, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.5044, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.59, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.275743, 0.0325, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
+        position: [-0.044923, -0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.9588, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.07, middleProximal: 0.9788, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.105, ringProximal: 0.8919, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.0788, littleProximal: 0.7694, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
+      - effector: gripper
+        position: [-0.255, 0, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 80
-    class: two_arm
-    family: two_hand_squeeze
+    class: three_arm
+    family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.278, -0.043301, 0.07]
-        orientation_wxyz: [0.683012702, -0.183012702, -0.683012702, 0.183012702]
+        position: [-0.041679, 0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4888, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.5713, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.8588, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.955, littleProximal: 1.2125, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.4925}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.276565, 0.039199, 0.02]
-        orientation_wxyz: [0.183012702, -0.683012702, 0.183012702, -0.683012702]
+        position: [-0.044923, -0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.2913, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.615, middleProximal: 0.8213, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.085, ringProximal: 0.8588, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.0325, littleProximal: 0.895, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.59}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
+      - effector: gripper
+        position: [-0.255, 0, 0.045]
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.19rad
+        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
   - id: 81
-    class: two_arm
-    family: two_hand_squeeze
+    class: three_arm
+    family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.276565, 0.039199, 0.02]
-        orientation_wxyz: [0.683012702, 0.183012702, -0.683012702, -0.183012702]
+        position: [-0.041679, 0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.2913, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.615, middleProximal: 0.8213, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.085, ringProximal: 0.8588, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.0325, littleProximal: 0.895, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.59}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.278, -0.043301, 0.07]
-        orientation_wxyz: [0.183012702, 0.683012702, 0.183012702, 0.683012702]
+        position: [-0.044923, -0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4888, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.5713, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.8588, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.955, littleProximal: 1.2125, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.4925}
-  - id: 82
-    class: two_arm
-    family: two_hand_squeeze
-    effectors:
-      - effector: left_hand
-        position: [-0.275743, 0.0325, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.9588, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.07, middleProximal: 0.9788, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.105, ringProximal: 0.8919, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.0788, littleProximal: 0.7694, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [0.278, -0.05, 0.045]
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
+      - effector: gripper
+        position: [-0.255, 0.02, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.4888, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.4875, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.5044, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.59, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-  - id: 83
-    class: two_arm
-    family: two_hand_squeeze
+        posture: closed_0.25rad
+        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1875}
+  - id: 82
+    class: three_arm
+    family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.276546, 0.039199, 0.07]
-        orientation_wxyz: [0.683012702, -0.183012702, -0.683012702, 0.183012702]
+        position: [-0.041679, 0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0563, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.955, middleProximal: 0.895, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1025, ringProximal: 0.8425, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.015, littleProximal: 1.2013, littleSpread: 0, littleIntermediate: 0, littleDistal: 0.535}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.280732, -0.041825, 0.017443]
-        orientation_wxyz: [0.198266891, -0.739942112, 0.166365675, -0.620885153]
+        position: [-0.044923, -0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5113, indexSpread: 0, indexIntermediate: 0, indexDistal: 0.555, middleProximal: 0.985, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.23, ringProximal: 0.515, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.5269, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
+      - effector: gripper
+        position: [-0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
+        posture: closed_0.28rad
+        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
+  - id: 83
+    class: three_arm
+    family: hands_and_gripper
+    effectors:
+      - effector: left_hand
+        position: [-0.041679, 0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+      - effector: right_hand
+        position: [-0.044923, -0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        posture: palm
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
+      - effector: gripper
+        position: [-0.255, 0.02, 0.045]
+        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
+        posture: closed_0.09rad
+        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
   - id: 84
     class: three_arm
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.165429, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [-0.05, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.168673, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [-0.05, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, -0.02, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
@@ -1206,15 +1566,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.165429, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [-0.05, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.168673, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [-0.05, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
@@ -1225,15 +1585,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.165429, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [-0.05, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.168673, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [-0.05, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
@@ -1244,15 +1604,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.165429, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [-0.05, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.168673, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [-0.05, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
@@ -1263,15 +1623,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.165429, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [-0.05, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.168673, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [-0.05, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0, 0.045]
         orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
@@ -1282,15 +1642,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.165429, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [-0.05, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.168673, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [-0.05, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0, 0.045]
         orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
@@ -1301,15 +1661,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.165429, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [-0.05, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.168673, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [-0.05, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0.02, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
@@ -1320,15 +1680,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.165429, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [-0.05, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.168673, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [-0.05, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
@@ -1339,15 +1699,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.165429, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [-0.05, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.168673, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [-0.05, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
@@ -1358,15 +1718,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.165429, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [-0.05, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.168673, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [-0.05, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, -0.02, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
@@ -1377,15 +1737,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.165429, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [-0.05, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.168673, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [-0.05, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
@@ -1396,15 +1756,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.165429, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [-0.05, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.168673, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [-0.05, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
@@ -1415,15 +1775,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.165429, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [-0.05, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.168673, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [-0.05, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
@@ -1434,15 +1794,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.165429, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [-0.05, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.168673, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [-0.05, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0, 0.045]
         orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
@@ -1453,15 +1813,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.165429, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [-0.05, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.168673, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [-0.05, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0, 0.045]
         orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
@@ -1472,15 +1832,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.165429, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [-0.05, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.168673, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [-0.05, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0.02, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
@@ -1491,15 +1851,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.165429, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [-0.05, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.168673, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [-0.05, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
@@ -1510,15 +1870,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.165429, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [-0.05, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.168673, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [-0.05, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
@@ -1529,15 +1889,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.17375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [-0.044923, 0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [-0.17375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [-0.041679, -0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, -0.02, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
@@ -1548,15 +1908,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.17375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [-0.044923, 0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [-0.17375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [-0.041679, -0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
@@ -1567,15 +1927,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.17375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [-0.044923, 0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [-0.17375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [-0.041679, -0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
@@ -1586,15 +1946,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.17375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [-0.044923, 0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [-0.17375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [-0.041679, -0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
@@ -1605,15 +1965,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.17375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [-0.044923, 0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [-0.17375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [-0.041679, -0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0, 0.045]
         orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
@@ -1624,15 +1984,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.17375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [-0.044923, 0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [-0.17375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [-0.041679, -0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0, 0.045]
         orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
@@ -1643,15 +2003,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.17375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [-0.044923, 0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [-0.17375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [-0.041679, -0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0.02, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
@@ -1662,15 +2022,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.17375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [-0.044923, 0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [-0.17375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [-0.041679, -0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
@@ -1681,15 +2041,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.17375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [-0.044923, 0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [-0.17375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [-0.041679, -0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
@@ -1700,15 +2060,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.17375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [-0.044923, 0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [-0.17375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [-0.041679, -0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, -0.02, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
@@ -1719,15 +2079,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.17375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [-0.044923, 0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [-0.17375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [-0.041679, -0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
@@ -1738,15 +2098,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.17375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [-0.044923, 0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [-0.17375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [-0.041679, -0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
@@ -1757,15 +2117,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.17375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [-0.044923, 0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [-0.17375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [-0.041679, -0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
@@ -1776,15 +2136,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.17375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [-0.044923, 0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [-0.17375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [-0.041679, -0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0, 0.045]
         orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
@@ -1795,15 +2155,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.17375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [-0.044923, 0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [-0.17375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [-0.041679, -0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0, 0.045]
         orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
@@ -1814,15 +2174,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.17375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [-0.044923, 0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [-0.17375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [-0.041679, -0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0.02, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
@@ -1833,15 +2193,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.17375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [-0.044923, 0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [-0.17375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [-0.041679, -0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
@@ -1852,15 +2212,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.17375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [-0.044923, 0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [-0.17375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [-0.041679, -0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
@@ -1871,15 +2231,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.168673, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [0.082071, 0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.165429, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [0.078827, -0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [0.255, -0.02, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
@@ -1890,15 +2250,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.168673, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [0.082071, 0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.165429, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [0.078827, -0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
@@ -1909,15 +2269,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.168673, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [0.082071, 0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.165429, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [0.078827, -0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
@@ -1928,15 +2288,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.168673, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [0.082071, 0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.165429, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [0.078827, -0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [0.255, 0, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
@@ -1947,15 +2307,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.168673, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [0.082071, 0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.165429, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [0.078827, -0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [0.255, 0, 0.045]
         orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
@@ -1966,15 +2326,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.168673, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [0.082071, 0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.165429, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [0.078827, -0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [0.255, 0, 0.045]
         orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
@@ -1985,15 +2345,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.168673, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [0.082071, 0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.165429, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [0.078827, -0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [0.255, 0.02, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
@@ -2004,15 +2364,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.168673, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [0.082071, 0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.165429, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [0.078827, -0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
@@ -2023,15 +2383,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.168673, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [0.082071, 0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.165429, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [0.078827, -0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
@@ -2042,15 +2402,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.168673, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [0.082071, 0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.165429, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [0.078827, -0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [-0.255, -0.02, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
@@ -2061,15 +2421,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.168673, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [0.082071, 0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.165429, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [0.078827, -0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [-0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
@@ -2080,15 +2440,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.168673, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [0.082071, 0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.165429, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [0.078827, -0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [-0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
@@ -2099,15 +2459,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.168673, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [0.082071, 0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.165429, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [0.078827, -0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [-0.255, 0, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
@@ -2118,15 +2478,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.168673, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [0.082071, 0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.165429, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [0.078827, -0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [-0.255, 0, 0.045]
         orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
@@ -2137,15 +2497,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.168673, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [0.082071, 0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.165429, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [0.078827, -0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [-0.255, 0, 0.045]
         orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
@@ -2156,15 +2516,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.168673, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [0.082071, 0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.165429, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [0.078827, -0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [-0.255, 0.02, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
@@ -2175,15 +2535,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.168673, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [0.082071, 0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.165429, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [0.078827, -0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [-0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
@@ -2194,15 +2554,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.168673, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [0.082071, 0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.165429, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [0.078827, -0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [-0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
@@ -2213,15 +2573,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.041679, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [0.07375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.044923, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [0.07375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, -0.02, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
@@ -2232,15 +2592,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.041679, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [0.07375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.044923, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [0.07375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
@@ -2251,15 +2611,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.041679, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [0.07375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.044923, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [0.07375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
@@ -2270,15 +2630,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.041679, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [0.07375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.044923, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [0.07375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
@@ -2289,15 +2649,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.041679, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [0.07375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.044923, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [0.07375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0, 0.045]
         orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
@@ -2308,15 +2668,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.041679, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [0.07375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.044923, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [0.07375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0, 0.045]
         orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
@@ -2327,15 +2687,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.041679, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [0.07375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.044923, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [0.07375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0.02, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
@@ -2346,15 +2706,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.041679, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [0.07375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.044923, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [0.07375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
@@ -2365,15 +2725,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.041679, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [0.07375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.044923, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [0.07375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
@@ -2384,15 +2744,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.041679, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [0.07375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.044923, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [0.07375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, -0.02, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
@@ -2403,15 +2763,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.041679, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [0.07375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.044923, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [0.07375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
@@ -2422,15 +2782,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.041679, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [0.07375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.044923, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [0.07375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
@@ -2441,15 +2801,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.041679, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [0.07375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.044923, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [0.07375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
@@ -2460,15 +2820,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.041679, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [0.07375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.044923, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [0.07375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0, 0.045]
         orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
@@ -2479,15 +2839,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.041679, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [0.07375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.044923, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [0.07375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0, 0.045]
         orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
@@ -2498,15 +2858,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.041679, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [0.07375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.044923, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [0.07375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0.02, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
@@ -2517,15 +2877,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.041679, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [0.07375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.044923, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [0.07375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
@@ -2536,15 +2896,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.041679, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [0.07375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.044923, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [0.07375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
@@ -2555,15 +2915,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.05, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [0.078827, 0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [-0.05, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [0.082071, -0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, -0.02, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
@@ -2574,15 +2934,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.05, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [0.078827, 0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [-0.05, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [0.082071, -0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
@@ -2593,15 +2953,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.05, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [0.078827, 0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [-0.05, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [0.082071, -0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
@@ -2612,15 +2972,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.05, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [0.078827, 0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [-0.05, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [0.082071, -0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
@@ -2631,15 +2991,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.05, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [0.078827, 0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [-0.05, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [0.082071, -0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0, 0.045]
         orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
@@ -2650,15 +3010,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.05, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [0.078827, 0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [-0.05, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [0.082071, -0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0, 0.045]
         orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
@@ -2669,15 +3029,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.05, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [0.078827, 0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [-0.05, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [0.082071, -0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0.02, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
@@ -2688,15 +3048,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.05, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [0.078827, 0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [-0.05, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [0.082071, -0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
@@ -2707,15 +3067,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.05, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [0.078827, 0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [-0.05, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [0.082071, -0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
@@ -2726,15 +3086,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.05, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [0.078827, 0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [-0.05, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [0.082071, -0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, -0.02, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
@@ -2745,15 +3105,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.05, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [0.078827, 0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [-0.05, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [0.082071, -0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
@@ -2764,15 +3124,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.05, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [0.078827, 0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [-0.05, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [0.082071, -0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
@@ -2783,15 +3143,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.05, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [0.078827, 0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [-0.05, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [0.082071, -0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
@@ -2802,15 +3162,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.05, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [0.078827, 0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [-0.05, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [0.082071, -0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0, 0.045]
         orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
@@ -2821,15 +3181,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.05, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [0.078827, 0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [-0.05, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [0.082071, -0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0, 0.045]
         orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
@@ -2840,15 +3200,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.05, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [0.078827, 0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [-0.05, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [0.082071, -0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0.02, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
@@ -2859,15 +3219,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.05, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [0.078827, 0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [-0.05, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [0.082071, -0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
@@ -2878,15 +3238,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.05, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [0.078827, 0.172663, 0.079191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [-0.05, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [0.082071, -0.172663, 0.029191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
@@ -2897,15 +3257,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.044923, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [-0.082071, -0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.041679, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [-0.078827, 0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [0.255, -0.02, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
@@ -2916,15 +3276,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.044923, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [-0.082071, -0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.041679, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [-0.078827, 0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
@@ -2935,15 +3295,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.044923, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [-0.082071, -0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.041679, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [-0.078827, 0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
@@ -2954,15 +3314,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.044923, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [-0.082071, -0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.041679, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [-0.078827, 0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [0.255, 0, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
@@ -2973,15 +3333,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.044923, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [-0.082071, -0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.041679, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [-0.078827, 0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [0.255, 0, 0.045]
         orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
@@ -2992,15 +3352,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.044923, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [-0.082071, -0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.041679, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [-0.078827, 0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [0.255, 0, 0.045]
         orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
@@ -3011,15 +3371,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.044923, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [-0.082071, -0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.041679, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [-0.078827, 0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [0.255, 0.02, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
@@ -3030,15 +3390,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.044923, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [-0.082071, -0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.041679, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [-0.078827, 0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
@@ -3049,15 +3409,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.044923, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [-0.082071, -0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.041679, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [-0.078827, 0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
@@ -3068,15 +3428,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.044923, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [-0.082071, -0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.041679, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [-0.078827, 0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [-0.255, -0.02, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
@@ -3087,15 +3447,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.044923, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [-0.082071, -0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.041679, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [-0.078827, 0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [-0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
@@ -3106,15 +3466,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.044923, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [-0.082071, -0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.041679, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [-0.078827, 0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [-0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
@@ -3125,15 +3485,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.044923, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [-0.082071, -0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.041679, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [-0.078827, 0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [-0.255, 0, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
@@ -3144,15 +3504,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.044923, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [-0.082071, -0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.041679, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [-0.078827, 0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [-0.255, 0, 0.045]
         orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
@@ -3163,15 +3523,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.044923, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [-0.082071, -0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.041679, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [-0.078827, 0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [-0.255, 0, 0.045]
         orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
@@ -3182,15 +3542,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.044923, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [-0.082071, -0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.041679, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [-0.078827, 0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [-0.255, 0.02, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
@@ -3201,15 +3561,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.044923, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [-0.082071, -0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.041679, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [-0.078827, 0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [-0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
@@ -3220,15 +3580,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.044923, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [-0.082071, -0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.041679, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [-0.078827, 0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [-0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
@@ -3239,15 +3599,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.082071, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [-0.07375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.078827, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [-0.07375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, -0.02, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
@@ -3258,15 +3618,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.082071, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [-0.07375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.078827, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [-0.07375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
@@ -3277,15 +3637,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.082071, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [-0.07375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.078827, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [-0.07375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
@@ -3296,15 +3656,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.082071, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [-0.07375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.078827, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [-0.07375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
@@ -3315,15 +3675,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.082071, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [-0.07375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.078827, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [-0.07375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0, 0.045]
         orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
@@ -3334,15 +3694,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.082071, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [-0.07375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.078827, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [-0.07375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0, 0.045]
         orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
@@ -3353,15 +3713,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.082071, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [-0.07375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.078827, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [-0.07375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0.02, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
@@ -3372,15 +3732,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.082071, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [-0.07375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.078827, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [-0.07375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
@@ -3391,15 +3751,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.082071, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [-0.07375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.078827, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [-0.07375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
@@ -3410,15 +3770,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.082071, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [-0.07375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.078827, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [-0.07375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, -0.02, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
@@ -3429,15 +3789,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.082071, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [-0.07375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.078827, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [-0.07375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
@@ -3448,15 +3808,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.082071, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [-0.07375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.078827, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [-0.07375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
@@ -3467,15 +3827,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.082071, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [-0.07375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.078827, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [-0.07375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
@@ -3486,15 +3846,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.082071, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [-0.07375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.078827, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [-0.07375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0, 0.045]
         orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
@@ -3505,15 +3865,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.082071, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [-0.07375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.078827, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [-0.07375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0, 0.045]
         orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
@@ -3524,15 +3884,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.082071, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [-0.07375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.078827, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [-0.07375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0.02, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
@@ -3543,15 +3903,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.082071, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [-0.07375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.078827, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [-0.07375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
@@ -3562,15 +3922,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.082071, 0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [-0.07375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.078827, -0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [-0.07375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
@@ -3581,15 +3941,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.07375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [-0.078827, -0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [0.07375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [-0.082071, 0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, -0.02, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
@@ -3600,15 +3960,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.07375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [-0.078827, -0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [0.07375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [-0.082071, 0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
@@ -3619,15 +3979,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.07375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [-0.078827, -0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [0.07375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [-0.082071, 0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
@@ -3638,15 +3998,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.07375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [-0.078827, -0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [0.07375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [-0.082071, 0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
@@ -3657,15 +4017,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.07375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [-0.078827, -0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [0.07375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [-0.082071, 0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0, 0.045]
         orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
@@ -3676,15 +4036,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.07375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [-0.078827, -0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [0.07375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [-0.082071, 0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0, 0.045]
         orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
@@ -3695,15 +4055,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.07375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [-0.078827, -0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [0.07375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [-0.082071, 0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0.02, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
@@ -3714,15 +4074,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.07375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [-0.078827, -0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [0.07375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [-0.082071, 0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
@@ -3733,15 +4093,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.07375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [-0.078827, -0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [0.07375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [-0.082071, 0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
@@ -3752,15 +4112,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.07375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [-0.078827, -0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [0.07375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [-0.082071, 0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, -0.02, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
@@ -3771,15 +4131,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.07375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [-0.078827, -0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [0.07375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [-0.082071, 0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
@@ -3790,15 +4150,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.07375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [-0.078827, -0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [0.07375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [-0.082071, 0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
@@ -3809,15 +4169,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.07375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [-0.078827, -0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [0.07375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [-0.082071, 0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
@@ -3828,15 +4188,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.07375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [-0.078827, -0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [0.07375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [-0.082071, 0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0, 0.045]
         orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
@@ -3847,15 +4207,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.07375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [-0.078827, -0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [0.07375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [-0.082071, 0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0, 0.045]
         orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
@@ -3866,15 +4226,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.07375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [-0.078827, -0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [0.07375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [-0.082071, 0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0.02, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
@@ -3885,15 +4245,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.07375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [-0.078827, -0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [0.07375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [-0.082071, 0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
@@ -3904,15 +4264,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.07375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [-0.078827, -0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2262, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.85, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [0.07375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [-0.082071, 0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5199, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.1575, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
@@ -3923,15 +4283,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.078827, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [0.041679, -0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.082071, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [0.044923, 0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [0.255, -0.02, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
@@ -3942,15 +4302,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.078827, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [0.041679, -0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.082071, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [0.044923, 0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
@@ -3961,15 +4321,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.078827, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [0.041679, -0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.082071, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [0.044923, 0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
@@ -3980,15 +4340,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.078827, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [0.041679, -0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.082071, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [0.044923, 0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [0.255, 0, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
@@ -3999,15 +4359,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.078827, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [0.041679, -0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.082071, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [0.044923, 0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [0.255, 0, 0.045]
         orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
@@ -4018,15 +4378,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.078827, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [0.041679, -0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.082071, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [0.044923, 0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [0.255, 0, 0.045]
         orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
@@ -4037,15 +4397,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.078827, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [0.041679, -0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.082071, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [0.044923, 0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [0.255, 0.02, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
@@ -4056,15 +4416,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.078827, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [0.041679, -0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.082071, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [0.044923, 0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
@@ -4075,15 +4435,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.078827, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [0.041679, -0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.082071, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [0.044923, 0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
@@ -4094,15 +4454,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.078827, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [0.041679, -0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.082071, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [0.044923, 0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [-0.255, -0.02, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
@@ -4113,15 +4473,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.078827, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [0.041679, -0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.082071, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [0.044923, 0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [-0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
@@ -4132,15 +4492,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.078827, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [0.041679, -0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.082071, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [0.044923, 0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [-0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
@@ -4151,15 +4511,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.078827, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [0.041679, -0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.082071, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [0.044923, 0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [-0.255, 0, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
@@ -4170,15 +4530,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.078827, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [0.041679, -0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.082071, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [0.044923, 0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [-0.255, 0, 0.045]
         orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
@@ -4189,15 +4549,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.078827, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [0.041679, -0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.082071, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [0.044923, 0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [-0.255, 0, 0.045]
         orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
@@ -4208,15 +4568,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.078827, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [0.041679, -0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.082071, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [0.044923, 0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [-0.255, 0.02, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
@@ -4227,15 +4587,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.078827, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [0.041679, -0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.082071, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [0.044923, 0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [-0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
@@ -4246,15 +4606,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.078827, 0.172663, 0.067191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [0.041679, -0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.082071, -0.172663, 0.017191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [0.044923, 0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [-0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
@@ -4265,15 +4625,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.082071, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [0.05, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.078827, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [0.05, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, -0.02, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
@@ -4284,15 +4644,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.082071, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [0.05, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.078827, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [0.05, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
@@ -4303,15 +4663,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.082071, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [0.05, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.078827, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [0.05, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
@@ -4322,15 +4682,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.082071, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [0.05, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.078827, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [0.05, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
@@ -4341,15 +4701,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.082071, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [0.05, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.078827, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [0.05, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0, 0.045]
         orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
@@ -4360,15 +4720,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.082071, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [0.05, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.078827, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [0.05, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0, 0.045]
         orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
@@ -4379,15 +4739,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.082071, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [0.05, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.078827, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [0.05, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0.02, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
@@ -4398,15 +4758,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.082071, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [0.05, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.078827, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [0.05, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
@@ -4417,15 +4777,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.082071, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [0.05, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.078827, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [0.05, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
@@ -4436,15 +4796,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.082071, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [0.05, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.078827, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [0.05, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, -0.02, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
@@ -4455,15 +4815,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.082071, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [0.05, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.078827, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [0.05, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
@@ -4474,15 +4834,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.082071, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [0.05, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.078827, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [0.05, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
@@ -4493,15 +4853,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.082071, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [0.05, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.078827, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [0.05, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
@@ -4512,15 +4872,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.082071, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [0.05, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.078827, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [0.05, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0, 0.045]
         orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
@@ -4531,15 +4891,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.082071, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [0.05, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.078827, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [0.05, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0, 0.045]
         orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
@@ -4550,15 +4910,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.082071, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [0.05, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.078827, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [0.05, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0.02, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
@@ -4569,15 +4929,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.082071, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [0.05, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.078827, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [0.05, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
@@ -4588,15 +4948,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.082071, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [0.05, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.078827, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [0.05, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
@@ -4607,15 +4967,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.07375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [0.044923, -0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [-0.07375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [0.041679, 0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, -0.02, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
@@ -4626,15 +4986,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.07375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [0.044923, -0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [-0.07375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [0.041679, 0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
@@ -4645,15 +5005,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.07375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [0.044923, -0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [-0.07375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [0.041679, 0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
@@ -4664,15 +5024,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.07375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [0.044923, -0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [-0.07375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [0.041679, 0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
@@ -4683,15 +5043,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.07375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [0.044923, -0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [-0.07375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [0.041679, 0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0, 0.045]
         orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
@@ -4702,15 +5062,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.07375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [0.044923, -0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [-0.07375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [0.041679, 0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0, 0.045]
         orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
@@ -4721,15 +5081,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.07375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [0.044923, -0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [-0.07375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [0.041679, 0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0.02, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
@@ -4740,15 +5100,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.07375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [0.044923, -0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [-0.07375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [0.041679, 0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
@@ -4759,15 +5119,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.07375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [0.044923, -0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [-0.07375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [0.041679, 0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
@@ -4778,15 +5138,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.07375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [0.044923, -0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [-0.07375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [0.041679, 0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, -0.02, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
@@ -4797,15 +5157,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.07375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [0.044923, -0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [-0.07375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [0.041679, 0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
@@ -4816,15 +5176,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.07375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [0.044923, -0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [-0.07375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [0.041679, 0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
@@ -4835,15 +5195,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.07375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [0.044923, -0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [-0.07375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [0.041679, 0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
@@ -4854,15 +5214,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.07375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [0.044923, -0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [-0.07375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [0.041679, 0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0, 0.045]
         orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
@@ -4873,15 +5233,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.07375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [0.044923, -0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [-0.07375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [0.041679, 0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0, 0.045]
         orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
@@ -4892,15 +5252,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.07375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [0.044923, -0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [-0.07375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [0.041679, 0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0.02, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
@@ -4911,15 +5271,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.07375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [0.044923, -0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [-0.07375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [0.041679, 0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
@@ -4930,15 +5290,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.07375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [0.044923, -0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [-0.07375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [0.041679, 0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3087, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3675, middleProximal: 0.265, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.3963, ringProximal: 0.1475, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.31, littleProximal: 0.0356, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
@@ -4949,15 +5309,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.078827, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [0.165429, -0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.082071, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [0.168673, 0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [0.255, -0.02, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
@@ -4968,15 +5328,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.078827, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [0.165429, -0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.082071, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [0.168673, 0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
@@ -4987,15 +5347,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.078827, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [0.165429, -0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.082071, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [0.168673, 0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
@@ -5006,15 +5366,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.078827, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [0.165429, -0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.082071, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [0.168673, 0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [0.255, 0, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
@@ -5025,15 +5385,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.078827, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [0.165429, -0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.082071, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [0.168673, 0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [0.255, 0, 0.045]
         orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
@@ -5044,15 +5404,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.078827, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [0.165429, -0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.082071, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [0.168673, 0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [0.255, 0, 0.045]
         orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
@@ -5063,15 +5423,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.078827, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [0.165429, -0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.082071, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [0.168673, 0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [0.255, 0.02, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
@@ -5082,15 +5442,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.078827, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [0.165429, -0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.082071, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [0.168673, 0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
@@ -5101,15 +5461,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.078827, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [0.165429, -0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.082071, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [0.168673, 0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
@@ -5120,15 +5480,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.078827, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [0.165429, -0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.082071, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [0.168673, 0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [-0.255, -0.02, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
@@ -5139,15 +5499,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.078827, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [0.165429, -0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.082071, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [0.168673, 0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [-0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
@@ -5158,15 +5518,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.078827, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [0.165429, -0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.082071, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [0.168673, 0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [-0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
@@ -5177,15 +5537,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.078827, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [0.165429, -0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.082071, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [0.168673, 0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [-0.255, 0, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
@@ -5196,15 +5556,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.078827, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [0.165429, -0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.082071, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [0.168673, 0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [-0.255, 0, 0.045]
         orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
@@ -5215,15 +5575,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.078827, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [0.165429, -0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.082071, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [0.168673, 0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [-0.255, 0, 0.045]
         orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
@@ -5234,15 +5594,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.078827, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [0.165429, -0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.082071, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [0.168673, 0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [-0.255, 0.02, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
@@ -5253,15 +5613,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.078827, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [0.165429, -0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.082071, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [0.168673, 0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [-0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
@@ -5272,15 +5632,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [-0.078827, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
+        position: [0.165429, -0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.3231, indexSpread: 0, indexIntermediate: 0, indexDistal: 1.3963, middleProximal: 0.2381, middleSpread: 0, middleIntermediate: 0, middleDistal: 1.1394, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [-0.082071, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
+        position: [0.168673, 0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.1025, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1344, ringSpread: 0, ringIntermediate: 0, ringDistal: 0.39, littleProximal: 0.0469, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: gripper
         position: [-0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
@@ -5291,15 +5651,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.041679, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [0.17375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.044923, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [0.17375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, -0.02, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
@@ -5310,15 +5670,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.041679, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [0.17375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.044923, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [0.17375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
@@ -5329,15 +5689,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.041679, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [0.17375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.044923, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [0.17375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
@@ -5348,15 +5708,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.041679, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [0.17375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.044923, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [0.17375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
@@ -5367,15 +5727,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.041679, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [0.17375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.044923, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [0.17375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0, 0.045]
         orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
@@ -5386,15 +5746,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.041679, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [0.17375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.044923, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [0.17375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0, 0.045]
         orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
@@ -5405,15 +5765,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.041679, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [0.17375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.044923, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [0.17375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0.02, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
@@ -5424,15 +5784,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.041679, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [0.17375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.044923, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [0.17375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
@@ -5443,15 +5803,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.041679, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [0.17375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.044923, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [0.17375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
@@ -5462,15 +5822,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.041679, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [0.17375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.044923, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [0.17375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, -0.02, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
@@ -5481,15 +5841,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.041679, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [0.17375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.044923, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [0.17375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
@@ -5500,15 +5860,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.041679, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [0.17375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.044923, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [0.17375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
@@ -5519,15 +5879,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.041679, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [0.17375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.044923, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [0.17375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
@@ -5538,15 +5898,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.041679, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [0.17375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.044923, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [0.17375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0, 0.045]
         orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
@@ -5557,15 +5917,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.041679, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [0.17375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.044923, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [0.17375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0, 0.045]
         orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
@@ -5576,15 +5936,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.041679, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [0.17375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.044923, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [0.17375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0.02, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
@@ -5595,15 +5955,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.041679, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [0.17375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.044923, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [0.17375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
@@ -5614,15 +5974,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.041679, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
+        position: [0.17375, -0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: right_hand
-        position: [0.044923, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
+        position: [0.17375, 0.172663, 0.053756]
+        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2331, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
@@ -5633,15 +5993,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.05, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [0.168673, -0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [0.05, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [0.165429, 0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, -0.02, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
@@ -5652,15 +6012,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.05, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [0.168673, -0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [0.05, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [0.165429, 0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
@@ -5671,15 +6031,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.05, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [0.168673, -0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [0.05, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [0.165429, 0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
@@ -5690,15 +6050,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.05, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [0.168673, -0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [0.05, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [0.165429, 0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
@@ -5709,15 +6069,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.05, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [0.168673, -0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [0.05, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [0.165429, 0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0, 0.045]
         orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
@@ -5728,15 +6088,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.05, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [0.168673, -0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [0.05, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [0.165429, 0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0, 0.045]
         orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
@@ -5747,15 +6107,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.05, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [0.168673, -0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [0.05, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [0.165429, 0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0.02, 0.045]
         orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
@@ -5766,15 +6126,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.05, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [0.168673, -0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [0.05, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [0.165429, 0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
@@ -5785,15 +6145,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.05, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [0.168673, -0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [0.05, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [0.165429, 0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
@@ -5804,15 +6164,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.05, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [0.168673, -0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [0.05, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [0.165429, 0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, -0.02, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
@@ -5823,15 +6183,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.05, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [0.168673, -0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [0.05, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [0.165429, 0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
@@ -5842,15 +6202,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.05, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [0.168673, -0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [0.05, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [0.165429, 0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, -0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
@@ -5861,15 +6221,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.05, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [0.168673, -0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [0.05, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [0.165429, 0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
@@ -5880,15 +6240,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.05, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [0.168673, -0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [0.05, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [0.165429, 0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0, 0.045]
         orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
@@ -5899,15 +6259,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.05, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [0.168673, -0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [0.05, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [0.165429, 0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0, 0.045]
         orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
@@ -5918,15 +6278,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.05, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [0.168673, -0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [0.05, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [0.165429, 0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0.02, 0.045]
         orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
@@ -5937,15 +6297,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.05, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
+        position: [0.168673, -0.172663, 0.079191]
+        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [0.05, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
+        position: [0.165429, 0.172663, 0.029191]
+        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
@@ -5956,1383 +6316,15 @@ grasps:
     family: hands_and_gripper
     effectors:
       - effector: left_hand
-        position: [0.05, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [0.05, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: gripper
-        position: [-0.255, 0.02, 0.045]
-        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
-        posture: closed_0.09rad
-        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
-  - id: 336
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.044923, -0.172663, 0.067191]
+        position: [0.168673, -0.172663, 0.079191]
         orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1856, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1888, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.3963, littleProximal: 0.125, littleSpread: 0, littleIntermediate: 1.09, littleDistal: 0.2425}
       - effector: right_hand
-        position: [0.041679, 0.172663, 0.017191]
+        position: [0.165429, 0.172663, 0.029191]
         orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
         posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: gripper
-        position: [0.255, -0.02, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_0.25rad
-        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1875}
-  - id: 337
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.044923, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-      - effector: right_hand
-        position: [0.041679, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: gripper
-        position: [0.255, -0.02, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
-        posture: closed_0.09rad
-        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
-  - id: 338
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.044923, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-      - effector: right_hand
-        position: [0.041679, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: gripper
-        position: [0.255, -0.02, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
-        posture: closed_0.28rad
-        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
-  - id: 339
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.044923, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-      - effector: right_hand
-        position: [0.041679, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: gripper
-        position: [0.255, 0, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_0.23rad
-        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1213}
-  - id: 340
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.044923, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-      - effector: right_hand
-        position: [0.041679, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: gripper
-        position: [0.255, 0, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
-        posture: closed_0.19rad
-        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
-  - id: 341
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.044923, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-      - effector: right_hand
-        position: [0.041679, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: gripper
-        position: [0.255, 0, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
-        posture: closed_0.19rad
-        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
-  - id: 342
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.044923, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-      - effector: right_hand
-        position: [0.041679, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: gripper
-        position: [0.255, 0.02, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_0.25rad
-        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1875, finger3_joint: 0.1213}
-  - id: 343
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.044923, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-      - effector: right_hand
-        position: [0.041679, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: gripper
-        position: [0.255, 0.02, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
-        posture: closed_0.28rad
-        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
-  - id: 344
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.044923, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-      - effector: right_hand
-        position: [0.041679, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: gripper
-        position: [0.255, 0.02, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
-        posture: closed_0.09rad
-        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
-  - id: 345
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.044923, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-      - effector: right_hand
-        position: [0.041679, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: gripper
-        position: [-0.255, -0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_0.25rad
-        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1875, finger3_joint: 0.1213}
-  - id: 346
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.044923, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-      - effector: right_hand
-        position: [0.041679, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: gripper
-        position: [-0.255, -0.02, 0.045]
-        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
-        posture: closed_0.09rad
-        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
-  - id: 347
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.044923, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-      - effector: right_hand
-        position: [0.041679, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: gripper
-        position: [-0.255, -0.02, 0.045]
-        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
-        posture: closed_0.28rad
-        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
-  - id: 348
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.044923, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-      - effector: right_hand
-        position: [0.041679, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: gripper
-        position: [-0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_0.23rad
-        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1213}
-  - id: 349
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.044923, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-      - effector: right_hand
-        position: [0.041679, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: gripper
-        position: [-0.255, 0, 0.045]
-        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
-        posture: closed_0.19rad
-        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
-  - id: 350
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.044923, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-      - effector: right_hand
-        position: [0.041679, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: gripper
-        position: [-0.255, 0, 0.045]
-        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
-        posture: closed_0.19rad
-        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
-  - id: 351
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.044923, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-      - effector: right_hand
-        position: [0.041679, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: gripper
-        position: [-0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_0.25rad
-        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1875}
-  - id: 352
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.044923, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-      - effector: right_hand
-        position: [0.041679, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: gripper
-        position: [-0.255, 0.02, 0.045]
-        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
-        posture: closed_0.28rad
-        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
-  - id: 353
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.044923, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-      - effector: right_hand
-        position: [0.041679, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: gripper
-        position: [-0.255, 0.02, 0.045]
-        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
-        posture: closed_0.09rad
-        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
-  - id: 354
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.165429, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [0.168673, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-      - effector: gripper
-        position: [0.255, -0.02, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_0.25rad
-        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1875}
-  - id: 355
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.165429, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [0.168673, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-      - effector: gripper
-        position: [0.255, -0.02, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
-        posture: closed_0.09rad
-        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
-  - id: 356
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.165429, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [0.168673, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-      - effector: gripper
-        position: [0.255, -0.02, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
-        posture: closed_0.28rad
-        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
-  - id: 357
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.165429, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [0.168673, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-      - effector: gripper
-        position: [0.255, 0, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_0.23rad
-        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1213}
-  - id: 358
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.165429, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [0.168673, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-      - effector: gripper
-        position: [0.255, 0, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
-        posture: closed_0.19rad
-        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
-  - id: 359
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.165429, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [0.168673, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-      - effector: gripper
-        position: [0.255, 0, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
-        posture: closed_0.19rad
-        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
-  - id: 360
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.165429, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [0.168673, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-      - effector: gripper
-        position: [0.255, 0.02, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_0.25rad
-        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1875, finger3_joint: 0.1213}
-  - id: 361
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.165429, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [0.168673, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-      - effector: gripper
-        position: [0.255, 0.02, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
-        posture: closed_0.28rad
-        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
-  - id: 362
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.165429, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [0.168673, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-      - effector: gripper
-        position: [0.255, 0.02, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
-        posture: closed_0.09rad
-        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
-  - id: 363
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.165429, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [0.168673, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-      - effector: gripper
-        position: [-0.255, -0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_0.25rad
-        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1875, finger3_joint: 0.1213}
-  - id: 364
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.165429, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [0.168673, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-      - effector: gripper
-        position: [-0.255, -0.02, 0.045]
-        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
-        posture: closed_0.09rad
-        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
-  - id: 365
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.165429, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [0.168673, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-      - effector: gripper
-        position: [-0.255, -0.02, 0.045]
-        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
-        posture: closed_0.28rad
-        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
-  - id: 366
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.165429, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [0.168673, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-      - effector: gripper
-        position: [-0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_0.23rad
-        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1213}
-  - id: 367
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.165429, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [0.168673, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-      - effector: gripper
-        position: [-0.255, 0, 0.045]
-        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
-        posture: closed_0.19rad
-        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
-  - id: 368
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.165429, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [0.168673, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-      - effector: gripper
-        position: [-0.255, 0, 0.045]
-        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
-        posture: closed_0.19rad
-        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
-  - id: 369
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.165429, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [0.168673, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-      - effector: gripper
-        position: [-0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_0.25rad
-        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1875}
-  - id: 370
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.165429, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [0.168673, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-      - effector: gripper
-        position: [-0.255, 0.02, 0.045]
-        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
-        posture: closed_0.28rad
-        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
-  - id: 371
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.165429, -0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, 0.643439785, -0.410618998, 0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [0.168673, 0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, -0.410618998, -0.643439785, -0.575666604]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-      - effector: gripper
-        position: [-0.255, 0.02, 0.045]
-        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
-        posture: closed_0.09rad
-        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
-  - id: 372
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.17375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [0.17375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: gripper
-        position: [0.255, -0.02, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_0.25rad
-        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1875}
-  - id: 373
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.17375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [0.17375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: gripper
-        position: [0.255, -0.02, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
-        posture: closed_0.09rad
-        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
-  - id: 374
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.17375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [0.17375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: gripper
-        position: [0.255, -0.02, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
-        posture: closed_0.28rad
-        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
-  - id: 375
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.17375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [0.17375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: gripper
-        position: [0.255, 0, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_0.23rad
-        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1213}
-  - id: 376
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.17375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [0.17375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: gripper
-        position: [0.255, 0, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
-        posture: closed_0.19rad
-        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
-  - id: 377
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.17375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [0.17375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: gripper
-        position: [0.255, 0, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
-        posture: closed_0.19rad
-        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
-  - id: 378
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.17375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [0.17375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: gripper
-        position: [0.255, 0.02, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_0.25rad
-        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1875, finger3_joint: 0.1213}
-  - id: 379
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.17375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [0.17375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: gripper
-        position: [0.255, 0.02, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
-        posture: closed_0.28rad
-        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
-  - id: 380
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.17375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [0.17375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: gripper
-        position: [0.255, 0.02, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
-        posture: closed_0.09rad
-        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
-  - id: 381
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.17375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [0.17375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: gripper
-        position: [-0.255, -0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_0.25rad
-        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1875, finger3_joint: 0.1213}
-  - id: 382
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.17375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [0.17375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: gripper
-        position: [-0.255, -0.02, 0.045]
-        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
-        posture: closed_0.09rad
-        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
-  - id: 383
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.17375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [0.17375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: gripper
-        position: [-0.255, -0.02, 0.045]
-        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
-        posture: closed_0.28rad
-        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
-  - id: 384
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.17375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [0.17375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: gripper
-        position: [-0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_0.23rad
-        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1213}
-  - id: 385
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.17375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [0.17375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: gripper
-        position: [-0.255, 0, 0.045]
-        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
-        posture: closed_0.19rad
-        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
-  - id: 386
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.17375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [0.17375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: gripper
-        position: [-0.255, 0, 0.045]
-        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
-        posture: closed_0.19rad
-        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
-  - id: 387
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.17375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [0.17375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: gripper
-        position: [-0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_0.25rad
-        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1875}
-  - id: 388
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.17375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [0.17375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: gripper
-        position: [-0.255, 0.02, 0.045]
-        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
-        posture: closed_0.28rad
-        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
-  - id: 389
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.17375, -0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, 0.545620975, -0.545620975, 0.449775223]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: right_hand
-        position: [0.17375, 0.172663, 0.041756]
-        orientation_wxyz: [0.449775223, -0.545620975, -0.545620975, -0.449775223]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.1756, middleSpread: 0, middleIntermediate: 0, middleDistal: 0, ringProximal: 0.1088, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: gripper
-        position: [-0.255, 0.02, 0.045]
-        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
-        posture: closed_0.09rad
-        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
-  - id: 390
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.168673, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-      - effector: right_hand
-        position: [0.165429, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: gripper
-        position: [0.255, -0.02, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_0.25rad
-        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1875}
-  - id: 391
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.168673, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-      - effector: right_hand
-        position: [0.165429, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: gripper
-        position: [0.255, -0.02, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
-        posture: closed_0.09rad
-        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
-  - id: 392
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.168673, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-      - effector: right_hand
-        position: [0.165429, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: gripper
-        position: [0.255, -0.02, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
-        posture: closed_0.28rad
-        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
-  - id: 393
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.168673, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-      - effector: right_hand
-        position: [0.165429, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: gripper
-        position: [0.255, 0, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_0.23rad
-        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1213}
-  - id: 394
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.168673, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-      - effector: right_hand
-        position: [0.165429, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: gripper
-        position: [0.255, 0, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
-        posture: closed_0.19rad
-        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
-  - id: 395
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.168673, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-      - effector: right_hand
-        position: [0.165429, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: gripper
-        position: [0.255, 0, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
-        posture: closed_0.19rad
-        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
-  - id: 396
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.168673, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-      - effector: right_hand
-        position: [0.165429, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: gripper
-        position: [0.255, 0.02, 0.045]
-        orientation_wxyz: [0.707106781, 0, -0.707106781, 0]
-        posture: closed_0.25rad
-        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1875, finger3_joint: 0.1213}
-  - id: 397
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.168673, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-      - effector: right_hand
-        position: [0.165429, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: gripper
-        position: [0.255, 0.02, 0.045]
-        orientation_wxyz: [0.5, -0.5, -0.5, 0.5]
-        posture: closed_0.28rad
-        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
-  - id: 398
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.168673, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-      - effector: right_hand
-        position: [0.165429, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: gripper
-        position: [0.255, 0.02, 0.045]
-        orientation_wxyz: [0.5, 0.5, -0.5, -0.5]
-        posture: closed_0.09rad
-        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
-  - id: 399
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.168673, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-      - effector: right_hand
-        position: [0.165429, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: gripper
-        position: [-0.255, -0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_0.25rad
-        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1875, finger3_joint: 0.1213}
-  - id: 400
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.168673, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-      - effector: right_hand
-        position: [0.165429, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: gripper
-        position: [-0.255, -0.02, 0.045]
-        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
-        posture: closed_0.09rad
-        fingers: {finger1_joint: -0.43, finger2_joint: 0.3475, finger3_joint: 0.3475}
-  - id: 401
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.168673, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-      - effector: right_hand
-        position: [0.165429, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: gripper
-        position: [-0.255, -0.02, 0.045]
-        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
-        posture: closed_0.28rad
-        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
-  - id: 402
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.168673, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-      - effector: right_hand
-        position: [0.165429, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: gripper
-        position: [-0.255, 0, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_0.23rad
-        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1213}
-  - id: 403
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.168673, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-      - effector: right_hand
-        position: [0.165429, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: gripper
-        position: [-0.255, 0, 0.045]
-        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
-        posture: closed_0.19rad
-        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
-  - id: 404
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.168673, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-      - effector: right_hand
-        position: [0.165429, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: gripper
-        position: [-0.255, 0, 0.045]
-        orientation_wxyz: [0.5, -0.5, 0.5, -0.5]
-        posture: closed_0.19rad
-        fingers: {finger1_joint: -0.1231, finger2_joint: 0.3463, finger3_joint: 0.3463}
-  - id: 405
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.168673, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-      - effector: right_hand
-        position: [0.165429, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: gripper
-        position: [-0.255, 0.02, 0.045]
-        orientation_wxyz: [0, 0.707106781, 0, 0.707106781]
-        posture: closed_0.25rad
-        fingers: {finger1_joint: 0.4325, finger2_joint: 0.1213, finger3_joint: 0.1875}
-  - id: 406
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.168673, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-      - effector: right_hand
-        position: [0.165429, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
-      - effector: gripper
-        position: [-0.255, 0.02, 0.045]
-        orientation_wxyz: [0.5, 0.5, 0.5, 0.5]
-        posture: closed_0.28rad
-        fingers: {finger1_joint: 0.1481, finger2_joint: 0.3463, finger3_joint: 0.3463}
-  - id: 407
-    class: three_arm
-    family: hands_and_gripper
-    effectors:
-      - effector: left_hand
-        position: [0.168673, -0.172663, 0.067191]
-        orientation_wxyz: [0.293232404, 0.410618998, -0.643439785, 0.575666604]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 0.2212, indexSpread: 0, indexIntermediate: 0, indexDistal: 0, middleProximal: 0.2375, middleSpread: 0, middleIntermediate: 0, middleDistal: 0.41, ringProximal: 0.285, ringSpread: 0, ringIntermediate: 0.8975, ringDistal: 0.2875, littleProximal: 0.3798, littleSpread: 0, littleIntermediate: 1.2925, littleDistal: 0}
-      - effector: right_hand
-        position: [0.165429, 0.172663, 0.017191]
-        orientation_wxyz: [0.575666604, -0.643439785, -0.410618998, -0.293232404]
-        posture: palm
-        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.0625, indexSpread: 0, indexIntermediate: 1.0838, indexDistal: 0, middleProximal: 0.375, middleSpread: 0, middleIntermediate: 0.71, middleDistal: 1.3963, ringProximal: 0.1125, ringSpread: 0, ringIntermediate: 0, ringDistal: 0, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
+        fingers: {thumbMetacarpal: -0.2618, thumbProximal: 0, thumbDistal: 0, indexProximal: 1.5708, indexSpread: 0, indexIntermediate: 0.5788, indexDistal: 0, middleProximal: 0.69, middleSpread: 0, middleIntermediate: 1.5, middleDistal: 0, ringProximal: 0.1575, ringSpread: 0, ringIntermediate: 0, ringDistal: 1.075, littleProximal: 0.0338, littleSpread: 0, littleIntermediate: 0, littleDistal: 0}
       - effector: gripper
         position: [-0.255, 0.02, 0.045]
         orientation_wxyz: [0.5, -0.5, 0.5, -0.5]

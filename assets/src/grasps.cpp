@@ -409,7 +409,13 @@ std::vector<Grasp> glassesGrasps(const Tools& t) {
 }
 
 // Chess box: two-arm palm presses on opposite faces; three-arm = the two hands on the long
-// faces plus the gripper on an end handle.
+// faces plus the gripper on an end handle. The palms press 1.2 cm above the faces' mid-height:
+// centred, the little finger of an upright hand reaches 1 cm below the bottom edge, into the
+// table the box rests on (measured on the shipped scene: the box lifted 1 cm clears it). A
+// two-hand squeeze holds the box only when the line between the palms crosses its centre
+// (off it, the weight turns the box about that line, which the palms' friction cannot hold
+// long): both hands at the middle station of their face. The three-arm grasps may hold nearer
+// one end, since the gripper on the other end's handle carries that end.
 std::vector<Grasp> chessBoxGrasps(const Tools& t) {
   const Vector3d h = kChessBoxHalf;
   struct Face {
@@ -419,13 +425,15 @@ std::vector<Grasp> chessBoxGrasps(const Tools& t) {
   const Face py{{0, 1, 0}, {1, 0, 0}, h.x()}, ny{{0, -1, 0}, {1, 0, 0}, h.x()};
   const Face px{{1, 0, 0}, {0, 1, 0}, h.y()}, nx{{-1, 0, 0}, {0, 1, 0}, h.y()};
   const Vector3d centre(0, 0, h.z());
+  constexpr double kPalmRaise = 0.012;
   // Each (hand, face, station, tilt) is made once and reused by every grasp that has it.
   std::map<std::tuple<int, const Face*, int, double>, std::optional<EffectorGrasp>> made;
   auto handOn = [&](Side side, const Face& f, int slot, double tilt_deg) {
     const auto key = std::make_tuple(side == Side::kLeft ? 0 : 1, &f, slot, tilt_deg);
     if (const auto it = made.find(key); it != made.end()) return it->second;
     const double s = 0.55 * f.half * slot;
-    const Vector3d c = centre + f.n.cwiseProduct(h).cwiseAbs().norm() * f.n + s * f.along;
+    const Vector3d c = centre + Vector3d(0, 0, kPalmRaise) +
+                       f.n.cwiseProduct(h).cwiseAbs().norm() * f.n + s * f.along;
     const Vector3d thumb = Eigen::AngleAxisd(tilt_deg * kDeg, f.n) * Vector3d::UnitZ();
     return made[key] = palmOnFace(t, side, c, f.n, thumb);
   };
@@ -443,12 +451,10 @@ std::vector<Grasp> chessBoxGrasps(const Tools& t) {
   };
   const std::pair<const Face*, const Face*> pairs[4] = {
       {&py, &ny}, {&ny, &py}, {&px, &nx}, {&nx, &px}};
-  const std::pair<int, int> slots[7] = {{-1, -1}, {0, 0}, {1, 1}, {-1, 0}, {0, -1}, {0, 1}, {1, 0}};
   for (const auto& [fl, fr] : pairs)
-    for (const auto& [sl, sr] : slots)
-      for (double tilt : {-30.0, 0.0, 30.0})
-        keep("two_hand_squeeze",
-             {handOn(Side::kLeft, *fl, sl, tilt), handOn(Side::kRight, *fr, sr, tilt)});
+    for (double tilt : {-30.0, 0.0, 30.0})
+      keep("two_hand_squeeze",
+           {handOn(Side::kLeft, *fl, 0, tilt), handOn(Side::kRight, *fr, 0, tilt)});
   // Gripper on a handle: 2 ends x 3 positions along the grip x 2 approaches (outside, above).
   std::vector<std::optional<EffectorGrasp>> gripper;
   for (double sx : {1.0, -1.0})
@@ -662,9 +668,10 @@ std::string generateGraspSets(const std::string& dir, std::string& report) {
        "'from above') and on the upper rims (6 stations per rim x from above/front/behind); "
        "left-hand grasps, each mirrored for the right hand"},
       {"chess_box",
-       "two_arm: palms on opposite faces (4 ordered face pairs x 7 station pairs x thumb "
-       "tilt -30/0/+30 deg); three_arm: palms on the long faces (2 orders x 3 stations x 3 "
-       "tilts) x the gripper on an end handle (2 ends x 3 stations x from outside/above)"},
+       "palms 1.2 cm above the faces' mid-height; two_arm: palms on opposite faces, both at "
+       "the middle station (the line between them crosses the centre), 4 ordered face pairs x "
+       "thumb tilt -30/0/+30 deg; three_arm: palms on the long faces (2 orders x 3 stations "
+       "x 3 tilts) x the gripper on an end handle (2 ends x 3 stations x from outside/above)"},
       {"bar",
        "power grasps at the red end, the centre and the blue end (2 stations each) x 6 "
        "directions round the bar x thumb towards +X/-X, per hand; pinches from above, the hand 3 "

@@ -23,8 +23,8 @@ objects:
   - name: chess_box
     asset: ../props/chess_box.glb
     grasps: ../props/chess_box.grasps.yaml
-    on: {surface: table, at: [-0.08, 0], yaw: 0}
+    on: {surface: table, at: [-0.17, 0], yaw: 0}   # x = 0.45: its middle within the seated reach
 sites:
-  lifted: {position: [0.68, 0.0, 1.0], yaw: 30}
+  lifted: {position: [0.62, 0.0, 1.0], yaw: 0}     # towards the robot: beyond the reach of a two-hand squeeze
 tasks:
   - move chess_box to lifted

@@ -75,7 +75,11 @@ std::string AssignmentCounts::describe() const {
     parts.push_back(part);
   }
   if (arms_collide > 0) parts.push_back(std::to_string(arms_collide) + " with the arms touching");
-  if (feasible > 0) parts.push_back(std::to_string(feasible) + " feasible");
+  if (feasible > 0)
+    parts.push_back(std::to_string(feasible) + " feasible" +
+                    (swivel_alternatives > 0 ? " (" + std::to_string(swivel_alternatives) +
+                                                   " with the elbows off their natural swivel)"
+                                             : std::string()));
   if (parts.empty()) parts.push_back("no candidate");
   for (std::size_t i = 0; i < parts.size(); ++i) text += (i ? ", " : "") + parts[i];
   return text;
@@ -87,6 +91,7 @@ GraspAssigner::GraspAssigner(const ManipulationScene& scene, std::vector<bool> u
   const std::vector<SceneArm>& arms = scene.arms();
   arms_for_.resize(set.grasps.size());
   fingers_.resize(set.grasps.size());
+  two_hand_.assign(set.grasps.size(), 0);
   for (std::size_t g = 0; g < set.grasps.size(); ++g) {
     const Grasp& grasp = set.grasps[g];
     arms_for_[g].resize(grasp.effectors.size());
@@ -114,6 +119,14 @@ GraspAssigner::GraspAssigner(const ManipulationScene& scene, std::vector<bool> u
           arms_for_[g][e].push_back(a);
       }
     }
+    int hands = 0;
+    for (std::size_t e = 0; e < grasp.effectors.size(); ++e) {
+      bool human = false;
+      for (int a : arms_for_[g][e]) human = human || arms[a].human_ik != nullptr;
+      hands += human ? 1 : 0;
+    }
+    two_hand_[g] = hands >= 2 ? 1 : 0;
+    any_two_hand_ = any_two_hand_ || two_hand_[g];
   }
 }
 
@@ -130,8 +143,40 @@ Status GraspAssigner::solveArm(int scene_arm, int grasp, int effector,
                                const Eigen::Isometry3d& world_from_object,
                                const Eigen::VectorXd& reference,
                                std::vector<Eigen::VectorXd>& solutions) const {
+  const SceneArm& arm = scene_.arms()[scene_arm];
+  if (arm.human_ik && two_hand_[grasp]) {
+    // A grasp of two human hands: the natural posture and each alternative swivel, in that
+    // fixed order whatever the reference (callers take the answer nearest their own posture).
+    solutions.clear();
+    const Eigen::Isometry3d torso_from_hand =
+        torsoFromHand(scene_arm, effectorTarget(grasp, effector, world_from_object),
+                      world_from_object);
+    HumanArmIkSolution natural;
+    const Status status = arm.human_ik->solve(torso_from_hand, natural);
+    if (!status.ok()) return status;
+    solutions.push_back(natural.q);
+    for (double offset : kSwivelAlternatives_rad) {
+      HumanArmIkSolution other;
+      if (arm.human_ik->solveAtSwivel(torso_from_hand, natural.swivel_rad + offset, other).ok())
+        solutions.push_back(other.q);
+    }
+    return status;
+  }
   return solveEffector(scene_arm, effectorTarget(grasp, effector, world_from_object),
                        world_from_object, reference, solutions);
+}
+
+Eigen::Isometry3d GraspAssigner::torsoFromHand(int scene_arm, const Eigen::Isometry3d& target,
+                                               const Eigen::Isometry3d& world_from_object) const {
+  const SceneArm& arm = scene_.arms()[scene_arm];
+  const ActorModel& actor = scene_.problem().actors[arm.mechanism];
+  // The arm's IK works in the torso frame, which the swivel turns.
+  Eigen::VectorXd q = actor.rest_q;
+  const int swivel = actor.info.swivel_variable;
+  if (swivel >= 0) q[swivel] = scene_.swivelFor(arm.mechanism, world_from_object);
+  const Eigen::Isometry3d world_from_torso =
+      scene_.linkPose(arm.mechanism, q, actor.human->torsoLink());
+  return world_from_torso.inverse() * target * arm.tip_from_effector.inverse();
 }
 
 Status GraspAssigner::solveEffector(int scene_arm, const Eigen::Isometry3d& target,
@@ -142,17 +187,29 @@ Status GraspAssigner::solveEffector(int scene_arm, const Eigen::Isometry3d& targ
   const SceneArm& arm = scene_.arms()[scene_arm];
   const ActorModel& actor = scene_.problem().actors[arm.mechanism];
   if (arm.human_ik) {
-    // The arm's IK works in the torso frame, which the swivel turns.
-    Eigen::VectorXd q = actor.rest_q;
-    const int swivel = actor.info.swivel_variable;
-    if (swivel >= 0) q[swivel] = scene_.swivelFor(arm.mechanism, world_from_object);
-    const Eigen::Isometry3d world_from_torso =
-        scene_.linkPose(arm.mechanism, q, actor.human->torsoLink());
-    const Eigen::Isometry3d torso_from_hand =
-        world_from_torso.inverse() * target * arm.tip_from_effector.inverse();
+    const Eigen::Isometry3d torso_from_hand = torsoFromHand(scene_arm, target, world_from_object);
     HumanArmIkSolution solution;
     const Status status = arm.human_ik->solve(torso_from_hand, solution);
-    if (status.ok()) solutions.push_back(solution.q);
+    if (!status.ok()) return status;
+    solutions.push_back(solution.q);
+    // A reference off the natural swivel (a posture of enumerate()'s alternatives, or one
+    // continued from it): its continuation too, the answer at the reference's own swivel angle,
+    // nearest the reference first. Within kContinueSwivel_rad of the natural answer the natural
+    // one is its continuation (the model's phi0 moves continuously with the target). Only where
+    // there are alternatives (a set with a grasp of two human hands): elsewhere every posture is
+    // a natural one, and they plan as before, bit for bit.
+    if (any_two_hand_ && reference.size() == HumanArm::kDof) {
+      const double phi = arm.human_ik->swivelOf(reference, torso_from_hand);
+      if (std::abs(std::remainder(phi - solution.swivel_rad, 2 * M_PI)) > kContinueSwivel_rad) {
+        HumanArmIkSolution other;
+        if (arm.human_ik->solveAtSwivel(torso_from_hand, phi, other).ok()) {
+          solutions.push_back(other.q);
+          if ((other.q - reference).cwiseAbs().maxCoeff() <
+              (solution.q - reference).cwiseAbs().maxCoeff())
+            std::swap(solutions[0], solutions[1]);
+        }
+      }
+    }
     return status;
   }
   const Eigen::Isometry3d base_from_tip = actor.world_from_base.inverse() * target;
@@ -215,17 +272,31 @@ void GraspAssigner::enumerateGrasp(CollisionContext& context,
                                    std::vector<PosedAssignment>& out, AssignmentCounts* counts,
                                    std::int64_t* ik_calls, BodyId support) const {
   const int n = static_cast<int>(scene_arms.size());
-  // IK first: every posture of every arm.
+  // IK first: every posture of every arm (a human arm: its natural one; the robot: each
+  // closed-form answer, nearest its rest first).
   std::vector<std::vector<Eigen::VectorXd>> postures(n);
+  std::vector<double> natural_swivel(n, 0.0);
+  std::vector<Eigen::Isometry3d> torso_from_hand(n, Eigen::Isometry3d::Identity());
   for (int e = 0; e < n; ++e) {
     const SceneArm& arm = scene_.arms()[scene_arms[e]];
-    const Eigen::VectorXd& rest = scene_.problem().actors[arm.mechanism].rest_q;
-    Eigen::VectorXd reference(arm.arm_variables.size());
-    for (std::size_t k = 0; k < arm.arm_variables.size(); ++k)
-      reference[k] = rest[arm.arm_variables[k]];
     if (ik_calls) ++*ik_calls;
-    const Status status =
-        solveArm(scene_arms[e], grasp, e, world_from_object, reference, postures[e]);
+    Status status;
+    if (arm.human_ik) {
+      torso_from_hand[e] = torsoFromHand(scene_arms[e], effectorTarget(grasp, e, world_from_object),
+                                         world_from_object);
+      HumanArmIkSolution solution;
+      status = arm.human_ik->solve(torso_from_hand[e], solution);
+      if (status.ok()) {
+        postures[e] = {solution.q};
+        natural_swivel[e] = solution.swivel_rad;
+      }
+    } else {
+      const Eigen::VectorXd& rest = scene_.problem().actors[arm.mechanism].rest_q;
+      Eigen::VectorXd reference(arm.arm_variables.size());
+      for (std::size_t k = 0; k < arm.arm_variables.size(); ++k)
+        reference[k] = rest[arm.arm_variables[k]];
+      status = solveArm(scene_arms[e], grasp, e, world_from_object, reference, postures[e]);
+    }
     if (!status.ok() || postures[e].empty()) {
       if (counts) {
         if (status.code == StatusCode::kJointLimits)
@@ -236,27 +307,86 @@ void GraspAssigner::enumerateGrasp(CollisionContext& context,
       return;
     }
   }
-  // Every combination of postures, in order.
-  std::vector<int> index(n, 0);
-  while (true) {
-    PosedAssignment posed;
-    posed.assignment.grasp_id = grasp;
-    posed.scene_arms = scene_arms;
-    for (int e = 0; e < n; ++e) {
+  // Every combination of postures, in order; `alternative` > 0: the human arms' elbows moved
+  // off their natural swivel by kSwivelAlternatives_rad[alternative - 1] (ik branch).
+  auto combine = [&](int alternative, bool count_collisions) {
+    int found = 0;
+    std::vector<int> index(n, 0);
+    while (true) {
+      PosedAssignment posed;
+      posed.assignment.grasp_id = grasp;
+      posed.scene_arms = scene_arms;
+      for (int e = 0; e < n; ++e) {
+        const SceneArm& arm = scene_.arms()[scene_arms[e]];
+        posed.assignment.arms.push_back({arm.mechanism, arm.arm, e});
+        posed.assignment.ik_branches.push_back(arm.human_ik ? alternative : index[e]);
+        posed.arm_q.push_back(postures[e][index[e]]);
+      }
+      if (counts) ++counts->candidates;
+      if (checkCollision(context, posed, world_from_object, count_collisions ? counts : nullptr,
+                         support) == Infeasibility::kFeasible) {
+        if (counts) {
+          ++counts->feasible;
+          if (alternative > 0) ++counts->swivel_alternatives;
+        }
+        out.push_back(std::move(posed));
+        ++found;
+      }
+      int e = n - 1;
+      while (e >= 0 && ++index[e] == static_cast<int>(postures[e].size())) index[e--] = 0;
+      if (e < 0) break;
+    }
+    return found;
+  };
+  const bool two_hand = two_hand_[grasp];
+  const std::size_t first = out.size();
+  combine(0, true);
+  if (!two_hand) return;
+  // Koga et al. §6: the model does not avoid obstacles. A grasp of two human hands (a box held
+  // between them) gets every clear posture with the elbows moved round their swivel circles
+  // beside the natural posture: both forearms lie along the object's faces, and a natural
+  // posture that clears them at one pose grazes them a step further on, where an elbows-out
+  // posture still clears (chess_box: the natural posture of every three-arm grasp at
+  // (0.55, 0, 0.91) collides 2 cm further from the human). Every human arm of the grasp moves
+  // by the same angle (mirrored between the arms: a symmetric hold). One-hand grasps keep their
+  // natural posture alone (the shipped one-hand scenes plan as before, bit for bit).
+  for (std::size_t k = 0; k < kSwivelAlternatives_rad.size(); ++k) {
+    bool solved = true;
+    for (int e = 0; e < n && solved; ++e) {
       const SceneArm& arm = scene_.arms()[scene_arms[e]];
-      posed.assignment.arms.push_back({arm.mechanism, arm.arm, e});
-      posed.assignment.ik_branches.push_back(index[e]);
-      posed.arm_q.push_back(postures[e][index[e]]);
+      if (!arm.human_ik) continue;
+      if (ik_calls) ++*ik_calls;
+      HumanArmIkSolution solution;
+      solved = arm.human_ik
+                   ->solveAtSwivel(torso_from_hand[e],
+                                   natural_swivel[e] + kSwivelAlternatives_rad[k], solution)
+                   .ok();
+      if (solved) postures[e] = {solution.q};
     }
-    if (counts) ++counts->candidates;
-    if (checkCollision(context, posed, world_from_object, counts, support) ==
-        Infeasibility::kFeasible) {
-      if (counts) ++counts->feasible;
-      out.push_back(std::move(posed));
+    if (solved) combine(static_cast<int>(k) + 1, false);
+  }
+  // A two-hand grasp's postures, the clearest first (the clearance from everything they may not
+  // touch, up to kTwoHandClearanceCap_m; ties keep the natural one first): callers that keep
+  // one posture per grasp (the object path's lists) keep the one least likely to graze the
+  // object between poses (chess_box: lifting the box 1 cm off the table, the squeeze with the
+  // elbows 30 degrees out grazes it with a forearm, 60 degrees out clears it).
+  if (out.size() - first > 1) {
+    std::vector<std::pair<double, std::size_t>> order;
+    for (std::size_t i = first; i < out.size(); ++i) {
+      WorldState& state = context.scratchState();
+      state.arm_q = configuration(out[i], world_from_object);
+      state.world_from_object = world_from_object;
+      state.allowed = scene_.allowedFor(out[i].scene_arms, support);
+      order.push_back({-std::min(context.clearance(state, kTwoHandClearanceCap_m),
+                                 kTwoHandClearanceCap_m),
+                       i});
     }
-    int e = n - 1;
-    while (e >= 0 && ++index[e] == static_cast<int>(postures[e].size())) index[e--] = 0;
-    if (e < 0) break;
+    std::stable_sort(order.begin(), order.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::vector<PosedAssignment> sorted;
+    for (const auto& [c, i] : order) sorted.push_back(std::move(out[i]));
+    out.resize(first);
+    for (PosedAssignment& p : sorted) out.push_back(std::move(p));
   }
 }
 

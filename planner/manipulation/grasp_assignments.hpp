@@ -44,6 +44,9 @@ struct AssignmentCounts {
   int in_collision = 0;  // per posture
   int arms_collide = 0;  // per posture
   std::map<std::string, int> collision_with;  // in_collision by the body touched
+  // Of `feasible`, those whose human arms take an alternative swivel angle (their natural
+  // postures collide; GraspAssigner::enumerateGrasp).
+  int swivel_alternatives = 0;
 
   // "212 grasps x 2 arms: 380 out of reach, 44 in collision (table 30, glasses 14)".
   std::string describe() const;
@@ -55,6 +58,19 @@ struct PosedAssignment {
   std::vector<int> scene_arms;         // per effector of the grasp, the ManipulationScene arm
   std::vector<Eigen::VectorXd> arm_q;  // per effector, values of that arm's arm_variables
 };
+
+// The human arms' alternative swivel angles, nearest first (GraspAssigner::enumerateGrasp):
+// the elbow moved round its circle by these angles off the natural (Soechting-Flanders) one
+// (HumanArmIk::solveAtSwivel; the ik branch of such an arm is the index + 1).
+inline const std::vector<double> kSwivelAlternatives_rad = {
+    0.5235987755982988, -0.5235987755982988, 1.0471975511965976, -1.0471975511965976};
+// A human arm's natural answer continues a reference posture when their swivel angles differ
+// by at most this (half the alternatives' spacing); farther, the answer at the reference's
+// swivel is added (GraspAssigner::solveEffector).
+inline constexpr double kContinueSwivel_rad = 0.2617993877991494;
+// A two-hand grasp's postures are ordered by their clearance up to this (m): beyond it, as
+// good as any (GraspAssigner::enumerateGrasp).
+inline constexpr double kTwoHandClearanceCap_m = 0.03;
 
 // Enumerates and tracks assignments in one scene. Ownership: borrows the scene. Threading:
 // immutable after construction; const methods may run concurrently, each thread with its own
@@ -77,7 +93,13 @@ class GraspAssigner {
   Eigen::Isometry3d effectorTarget(int grasp, int effector,
                                    const Eigen::Isometry3d& world_from_object) const;
   // IK: every posture of `scene_arm` putting the grasp's effector on its target with the object
-  // at X (values of the arm variables), nearest `reference` first (the human IK has one).
+  // at X (values of the arm variables), nearest `reference` first. A human arm has its natural
+  // posture and, when `reference` (its 7 values) lies off that posture's swivel by more than
+  // kContinueSwivel_rad in a set with grasps of two human hands, the posture at the reference's
+  // swivel angle (its continuation). In a
+  // grasp of two human hands, a human arm's answers are its natural posture and those at
+  // kSwivelAlternatives_rad off it, in that order whatever the reference (so that answers
+  // cached per pose serve every caller; each takes the one nearest its own posture).
   Status solveArm(int scene_arm, int grasp, int effector,
                   const Eigen::Isometry3d& world_from_object, const Eigen::VectorXd& reference,
                   std::vector<Eigen::VectorXd>& solutions) const;
@@ -96,7 +118,10 @@ class GraspAssigner {
                                          AssignmentCounts* counts = nullptr,
                                          std::int64_t* ik_calls = nullptr,
                                          BodyId support = -1) const;
-  // Every feasible assignment at X of the given grasp with the given arms (one per effector).
+  // Every feasible assignment at X of the given grasp with the given arms (one per effector):
+  // the arms' natural postures (every robot answer); for a grasp of two human hands also every
+  // clear posture with the elbows kSwivelAlternatives_rad off their natural swivel (ik branch
+  // k + 1 for kSwivelAlternatives_rad[k]), the clearest first.
   void enumerateGrasp(CollisionContext& context, const Eigen::Isometry3d& world_from_object,
                       int grasp, const std::vector<int>& scene_arms,
                       std::vector<PosedAssignment>& out, AssignmentCounts* counts,
@@ -124,9 +149,15 @@ class GraspAssigner {
   std::vector<int> slidingNeighbours(int grasp, double distance_m, double angle_rad) const;
 
  private:
+  // A human arm's hand target in its torso frame (the swivel chair turned for the object at X).
+  Eigen::Isometry3d torsoFromHand(int scene_arm, const Eigen::Isometry3d& target,
+                                  const Eigen::Isometry3d& world_from_object) const;
+
   const ManipulationScene& scene_;
   std::vector<std::vector<std::vector<int>>> arms_for_;             // [grasp][effector]
   std::vector<std::vector<std::vector<Eigen::VectorXd>>> fingers_;  // [grasp][effector][arm]
+  std::vector<char> two_hand_;  // [grasp]: two or more of its effectors are human hands
+  bool any_two_hand_ = false;   // some grasp is
 };
 
 }  // namespace intent::planner

@@ -186,15 +186,36 @@ TEST(Scenario, GlassesOnHead) {
   expectSamePlanAgain(planned, kTasks / "glasses_on_head.yaml");
 }
 
-// NOT YET SOLVED (disabled, see docs/manipulation.md "Status"): the shipped scene puts the
-// object out of the seated human's reach (no feasible start grasp).
+// The paper's Fig. 6: the human and the robot carry the chess box together. On the table only
+// the human's two-hand squeezes reach it; at the lifted goal, towards the robot, only three-arm
+// grasps (both hands near the human's end, the gripper on the far handle) hold it
+// (ChessBoxAssignments in tests/app). So the plan lifts it with both hands, the robot's gripper
+// joins, and they carry it on together: a two-arm and a three-arm grasp, human and robot.
+// NOT YET SOLVED (disabled, see docs/manipulation.md "Status"): the object path runs out of
+// the time limit (a5dce5e); before it, the object path was found (3 layers) and every layer-2
+// candidate, a three-arm transfer, failed the planner's motion validation.
 TEST(Scenario, DISABLED_ChessBox) {
   const PlannedShot planned = planAndValidate(kTasks / "chess_box.yaml");
-  // Fig. 6: the robot's gripper joins the human's hands (three-arm grasps) at some point.
-  bool three_arm = false;
+  ASSERT_TRUE(planned.plan.status.ok());
+  // Holds with both hands only, and with both hands and the gripper.
+  bool two_arm = false, three_arm = false, robot = false;
   for (const planner::PlanSegment& s : planned.plan.segments)
-    for (const planner::ObjectHold& h : s.holds) three_arm = three_arm || h.holders.size() == 3;
+    for (const planner::ObjectHold& h : s.holds) {
+      bool hands = true;
+      for (const planner::ArmGrasp& a : h.holders) {
+        const bool is_robot = planned.plan.mechanisms[a.mechanism].name == "robot";
+        robot = robot || is_robot;
+        hands = hands && !is_robot;
+      }
+      two_arm = two_arm || (h.holders.size() == 2 && hands);
+      three_arm = three_arm || h.holders.size() == 3;
+    }
+  EXPECT_TRUE(two_arm);
   EXPECT_TRUE(three_arm);
+  EXPECT_TRUE(robot);
+  // At the goal all three hold it.
+  ASSERT_FALSE(planned.plan.segments.back().holds.empty());
+  EXPECT_EQ(planned.plan.segments.back().holds.back().holders.size(), 3u);
 }
 
 // The bar swap (Koga et al. §3.2): the bar is turned end for end, its red grip going from the
