@@ -137,21 +137,13 @@ class TaskPlanner {
 
     // Object path: lift, modified RPP, lower.
     const auto t_path = Clock::now();
-    std::vector<PathNode> nodes;
-    const Status p = objectPath(initial, goal, goal_support, giver_arms, nodes);
+    std::vector<std::vector<PathNode>> paths;
+    const Status p = objectPath(initial, goal, goal_support, giver_arms, paths);
     stats_.object_path_s += seconds(t_path);
     if (!p.ok()) return Status::failure(p.code, who + p.message);
     goal_support_ = goal_support;
 
-    // Layers: cut at the resets.
-    std::vector<int> cuts{0};
-    for (int i = 1; i < static_cast<int>(nodes.size()); ++i)
-      if (nodes[i].reset) cuts.push_back(i);
-    cuts.push_back(static_cast<int>(nodes.size()) - 1);
-    stats_.layers += static_cast<int>(cuts.size()) - 1;
-
     // The end: let go, hand over, or keep holding.
-    HoldState end_target;
     std::vector<PosedAssignment> receivers;
     if (!receiver_arms.empty()) {
       GraspAssigner receiver(scene_, receiver_arms);
@@ -160,15 +152,35 @@ class TaskPlanner {
         return Status::failure(StatusCode::kNoSolution,
                                who + "the receiver has no feasible grasp at the hand-over pose");
     }
-    const auto t_layers = Clock::now();
-    const double transit_before = stats_.transit_s;
-    std::vector<Piece> out;
+    // The layer search on each object path in turn (fewest resets first): on one path the
+    // lists a layer arrives with are often a single assignment, so when its regrasp cannot be
+    // planned no other choice on that path remains, while another path regrasps elsewhere.
     Status failure;
-    const bool ok = chooseLayer(nodes, cuts, 0, current_, release, receivers, out, failure);
-    stats_.layer_search_s += seconds(t_layers) - (stats_.transit_s - transit_before);
-    if (!ok) return Status::failure(failure.code, who + failure.message);
-    pieces.insert(pieces.end(), out.begin(), out.end());
-    return Status::success();
+    for (std::size_t k = 0; k < paths.size(); ++k) {
+      const std::vector<PathNode>& nodes = paths[k];
+      // Layers: cut at the resets.
+      std::vector<int> cuts{0};
+      for (int i = 1; i < static_cast<int>(nodes.size()); ++i)
+        if (nodes[i].reset) cuts.push_back(i);
+      cuts.push_back(static_cast<int>(nodes.size()) - 1);
+      const auto t_layers = Clock::now();
+      const double transit_before = stats_.transit_s;
+      std::vector<Piece> out;
+      Status why;
+      const bool ok = chooseLayer(nodes, cuts, 0, current_, release, receivers, out, why);
+      stats_.layer_search_s += seconds(t_layers) - (stats_.transit_s - transit_before);
+      if (k == 0) failure = why;  // the best path's reason
+      if (ok) {
+        stats_.layers += static_cast<int>(cuts.size()) - 1;
+        pieces.insert(pieces.end(), out.begin(), out.end());
+        return Status::success();
+      }
+      if (why.code == StatusCode::kTimeout) {
+        failure = why;
+        break;
+      }
+    }
+    return Status::failure(failure.code, who + failure.message);
   }
 
   // The last configuration reached (for the state carried over).
@@ -441,6 +453,53 @@ class TaskPlanner {
     return out;
   }
 
+  // The assignments of `all` (every one feasible at x, in the air) that a regrasp can reach:
+  // taking one means another arm holds meanwhile, so each needs a partner in `all` on other
+  // arms with which it holds the object at once, clear of it. (A grasp next to the face that
+  // leaves the other hand no room can never be taken there, and a layer starting with it
+  // fails its regrasp whatever else is chosen.)
+  // Those that partner an arriving assignment come first: the regrasp is then one arm taking
+  // its grasp and the other letting go, where any other partner needs more changes than the
+  // regrasp's depth allows (take, change, let go, take, let go).
+  std::vector<PosedAssignment> partnered(std::vector<PosedAssignment> all,
+                                         const std::vector<PathEntry>& arriving,
+                                         const Eigen::Isometry3d& x) {
+    std::vector<PosedAssignment> direct, out;
+    for (std::size_t i = 0; i < all.size(); ++i) {
+      if (partners(all[i], arriving, x)) {
+        direct.push_back(all[i]);
+        continue;
+      }
+      std::vector<PathEntry> others;
+      for (std::size_t j = 0; j < all.size(); ++j) others.push_back({all[j], -1, false});
+      if (partners(all[i], others, x)) out.push_back(std::move(all[i]));
+    }
+    return direct.empty() ? out : direct;
+  }
+  // Whether p can hold at x together with one of `with` (on other arms), clear of each other.
+  bool partners(const PosedAssignment& p, const std::vector<PathEntry>& with,
+                const Eigen::Isometry3d& x) {
+    bool found = false;
+    for (std::size_t j = 0; j < with.size() && !found; ++j) {
+      {
+        bool disjoint = true;
+        for (int a : p.scene_arms)
+          for (int b : with[j].posed.scene_arms) disjoint = disjoint && a != b;
+        if (!disjoint) continue;
+        HoldState both = fromPosed(p);
+        const HoldState other = fromPosed(with[j].posed);
+        for (std::size_t a = 0; a < both.size(); ++a)
+          if (other[a].grasp >= 0) both[a] = other[a];
+        WorldState& w = context_.scratchState();
+        w.arm_q = configOf(both, x);
+        w.world_from_object = x;
+        w.allowed = scene_.allowedFor(attached(both), -1);
+        found = !context_.inCollision(w);
+      }
+    }
+    return found;
+  }
+
   // Straight vertical move in steps of at most one cell; the node at `touching` (0 or last)
   // may touch `support`.
   // With `regrasp_points`, a step whose list would vanish makes the node before it a regrasp
@@ -462,7 +521,8 @@ class TaskPlanner {
             assigner_.enumerate(context_, here.world_from_object, nullptr, &stats_.ik_calls);
         here.arriving = std::move(here.list);
         here.list.clear();
-        for (PosedAssignment& p : all) here.list.push_back({std::move(p), -1, false});
+        for (PosedAssignment& p : partnered(all, here.arriving, here.world_from_object))
+          here.list.push_back({std::move(p), -1, false});
         here.reset = true;
         node.list = pruneStraight(here, x, s == steps ? support_at_end : -1);
       }
@@ -472,16 +532,20 @@ class TaskPlanner {
     return true;
   }
 
+  // The object paths found, fewest resets first (then fewest nodes); each starts at the start.
   Status objectPath(const std::vector<PosedAssignment>& initial, const Eigen::Isometry3d& goal,
                     BodyId goal_support, const std::vector<bool>& usable,
-                    std::vector<PathNode>& nodes) {
+                    std::vector<std::vector<PathNode>>& paths) {
+    std::vector<PathNode> nodes;
     PathNode first;
     first.world_from_object = X0_;
     for (const PosedAssignment& p : initial) first.list.push_back({p, -1, false});
     nodes.push_back(std::move(first));
     if ((goal.translation() - X0_.translation()).norm() < 1e-9 &&
-        Eigen::AngleAxisd(goal.linear().transpose() * X0_.linear()).angle() < 1e-9)
+        Eigen::AngleAxisd(goal.linear().transpose() * X0_.linear()).angle() < 1e-9) {
+      paths.push_back(std::move(nodes));
       return Status::success();  // hold: no motion
+    }
     const Eigen::Vector3d up(0, 0, settings_.lift_m);
     Eigen::Isometry3d start = X0_, end = goal;
     if (support0_ >= 0 && !held_) {
@@ -492,20 +556,58 @@ class TaskPlanner {
     }
     if (goal_support >= 0) end.translation() += up;
     if (approach_) end = *approach_;
-    const double remaining =
-        settings_.time_limit_s - std::chrono::duration<double>(Clock::now() - run_start_).count();
-    if (remaining <= 0) return Status::failure(StatusCode::kTimeout, "object path: time limit");
     std::unique_ptr<GraspAssigner> restricted;
     const GraspAssigner* assigner = &assigner_;
     if (!usable.empty()) {
       restricted = std::make_unique<GraspAssigner>(scene_, usable);
       assigner = restricted.get();
     }
+    // The search is randomised (its walks) and its resets are the plan's regrasps, each of
+    // which costs transit paths far more than a search does. So it runs several times, with
+    // successive seeds; the layer search takes the paths with the fewest resets first.
+    const std::vector<PathNode> lifted = nodes;
+    Status first_failure;
+    auto resets = [](const std::vector<PathNode>& n) {
+      return std::count_if(n.begin(), n.end(), [](const PathNode& p) { return p.reset; });
+    };
+    for (int attempt = 0; attempt < std::max(1, settings_.object_path_attempts); ++attempt) {
+      const double remaining = settings_.time_limit_s - seconds(run_start_);
+      if (remaining <= 0) break;
+      // Later attempts only start within their share of the budget.
+      if (attempt > 0 && seconds(run_start_) > settings_.object_path_share * settings_.time_limit_s)
+        break;
+      std::vector<PathNode> candidate = lifted;
+      const Status s = objectPathAttempt(*assigner, start, end, goal, goal_support, remaining,
+                                         candidate);
+      if (!s.ok()) {
+        if (attempt == 0) first_failure = s;
+        continue;
+      }
+      paths.push_back(std::move(candidate));
+      if (resets(paths.back()) == 0) break;  // nothing to gain
+    }
+    if (paths.empty()) {
+      if (first_failure.ok())
+        return Status::failure(StatusCode::kTimeout, "object path: time limit");
+      return first_failure;
+    }
+    std::stable_sort(paths.begin(), paths.end(), [&](const auto& p, const auto& q) {
+      return resets(p) != resets(q) ? resets(p) < resets(q) : p.size() < q.size();
+    });
+    return Status::success();
+  }
+
+  // One search from the lifted start `start` to `end` (the raised goal or the worn approach),
+  // then the lowering onto the goal's support or the slide onto a worn goal, appended to
+  // `nodes` (which ends at the lifted start).
+  Status objectPathAttempt(const GraspAssigner& assigner, const Eigen::Isometry3d& start,
+                           const Eigen::Isometry3d& end, const Eigen::Isometry3d& goal,
+                           BodyId goal_support, double remaining, std::vector<PathNode>& nodes) {
     std::vector<PosedAssignment> list;
     for (const PathEntry& e : nodes.back().list) list.push_back(e.posed);
     ObjectPathSettings path_settings = settings_.object_path;
     path_settings.max_grasp_drift_m = settings_.max_grasp_drift_m;  // the transfer's own
-    ObjectPathResult result = searchObjectPath(*assigner, context_, start, list, end, path_settings,
+    ObjectPathResult result = searchObjectPath(assigner, context_, start, list, end, path_settings,
                                                TerminationCondition{remaining, 0}, rng_.next());
     stats_.ik_calls += result.stats.ik_calls;
     if (!result.status.ok()) return result.status;
@@ -575,9 +677,11 @@ class TaskPlanner {
   std::optional<std::vector<Config>> transit(const Config& qa, const Config& qb,
                                              const Eigen::Isometry3d& x,
                                              const std::vector<JointRef>& coordinates,
-                                             const AllowedContacts& allowed) {
+                                             const AllowedContacts& allowed,
+                                             std::int64_t iterations = 0) {
     const auto t0 = Clock::now();
     ++stats_.transit_plans;
+    if (iterations <= 0) iterations = settings_.transit_iterations;
     WorldState base = scene_.worldState(qa, x);
     base.allowed = allowed;
     JointSubsetSpace space(scene_.world(), coordinates, base);
@@ -598,7 +702,7 @@ class TaskPlanner {
       }
       const PlannerResult result =
           rrt.solve(problem, TerminationCondition{std::min(settings_.transit_time_s, left_s),
-                                                  settings_.transit_iterations});
+                                                  iterations});
       stats_.collision_checks += result.stats.collision_checks;
       if (!result.status.ok()) {
         stats_.transit_s += seconds(t0);
@@ -885,7 +989,20 @@ class TaskPlanner {
         return out;
       }
     }
-    auto middle = transit(from, to, x, coordinates, allowed);
+    // The leaving shape does not fit where the arm arrives (e.g. the arriving pre-grasp is the
+    // opened grasp itself, next to the object): change the fingers to the arriving shape where
+    // the arm leaves, then search the arm's joints with that shape.
+    const Config start = withShape(from, to, 1.0);
+    if (straightMotion(from, start, x, fingers, allowed))
+      if (auto arm_path = transit(start, to, x, armOnlyCoordinates(a), allowed)) {
+        push(start);
+        append(*arm_path);
+        append(tail);
+        return out;
+      }
+    // Last, arm and fingers together (26 joints for a human arm): each iteration costs far
+    // more, and where the shapes above fail it rarely succeeds late, so it gets fewer.
+    auto middle = transit(from, to, x, coordinates, allowed, settings_.joint_transit_iterations);
     if (!middle) return std::nullopt;
     append(*middle);
     append(tail);
@@ -977,7 +1094,7 @@ class TaskPlanner {
     const StateKey start = keyOf(from), goal = keyOf(to);
     std::set<std::pair<StateKey, StateKey>> failed;
     std::map<std::pair<StateKey, StateKey>, std::vector<Config>> planned;
-    for (int attempt = 0; attempt < 8; ++attempt) {
+    for (int attempt = 0; attempt < settings_.regrasp_attempts; ++attempt) {
       if (seconds(run_start_) > settings_.time_limit_s) {
         why = "time limit reached";
         return false;

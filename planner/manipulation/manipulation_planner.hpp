@@ -26,14 +26,26 @@ struct ManipulationSettings {
   std::uint64_t seed = 1;          // one seed for the whole run: same seed, same plan
   double time_limit_s = 30.0;      // wall-clock budget for all tasks together (s)
   ObjectPathSettings object_path;  // grid step (m), IK-continuity threshold (rad), sliding, RPP K/T
+  // Object-path searches per task (successive seeds); the path with the fewest list resets
+  // (regrasp points) is kept. Attempts after the first start only while the run has used less
+  // than object_path_share of time_limit_s.
+  int object_path_attempts = 4;
+  double object_path_share = 0.25;
   double lift_m = 0.03;            // lift off / lower onto a support, straight up/down (m)
   double pick_up_height_m = 0.15;  // `pick up`: how high above its support the object ends (m)
   int regrasp_depth = 4;           // most single-arm changes in one regrasp sequence
   int regrasp_options_per_arm = 12;     // intermediate grasps considered per arm in a regrasp
+  // Breadth-first searches per regrasp: each failed transit marks its change and searches
+  // again. A regrasp whose first few sequences all need an impossible transit (two hands
+  // interlocked on the object) rarely has a later one, and the layer has other assignments.
+  int regrasp_attempts = 3;
   int layer_candidates = 24;            // assignments tried per layer in the depth-first search
   // RRT-Connect per transit: an iteration cap, so that the same seed gives the same plan on a
   // loaded machine, and a wall-clock cap (s) behind it.
-  std::int64_t transit_iterations = 3000;
+  std::int64_t transit_iterations = 120;
+  // The same for the last-resort transit in an arm's arm and finger joints together (26 for a
+  // human arm; an iteration there took about 25 ms on glasses_on_head, against under 1 ms in 7).
+  std::int64_t joint_transit_iterations = 60;
   double transit_time_s = 10.0;
   // Random shortcuts per smoothed transit (each re-checks a whole motion at 1 mm: 60 took
   // glasses_on_head's transits from 3.6 s to 6.5 s).

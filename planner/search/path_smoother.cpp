@@ -65,15 +65,16 @@ std::vector<Eigen::VectorXd> PathSmoother::smooth(const MotionValidator& validat
     };
     const Eigen::VectorXd a = point(i, s1), b = point(j, s2);
     // The new waypoints lie on checked segments but between samples: check them, then the
-    // shortcut, then the two stubs that join them to the remaining waypoints.
+    // shortcut. The two stubs that join them to the remaining waypoints are pieces of
+    // segments already proven (every point of a proven segment is within one resolution of a
+    // checked sample, and so is every point of a piece of it), so they are not checked again;
+    // callers that re-validate the smoothed path (as the manipulation planner does) sample
+    // them at their own ends.
     if (!space.isValid(context, a) || !space.isValid(context, b)) continue;
     const double old_length = s2 - s1;
     const double new_length = space.distance(a, b);
     if (new_length >= old_length - 1e-9) continue;
-    if (!validator.checkMotion(context, a, b) || !validator.checkMotion(context, path[i], a) ||
-        !validator.checkMotion(context, b, path[j + 1])) {
-      continue;
-    }
+    if (!validator.checkMotion(context, a, b)) continue;
     std::vector<Eigen::VectorXd> next(path.begin(), path.begin() + i + 1);
     if (space.distance(path[i], a) > 1e-12) next.push_back(a);
     if (space.distance(b, path[j + 1]) > 1e-12) next.push_back(b);
