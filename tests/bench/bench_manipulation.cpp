@@ -23,6 +23,8 @@
 #include <string>
 #include <vector>
 
+#include <ompl/util/Console.h>
+
 #include "app/loaded_shot.hpp"
 #include "app/planning_world.hpp"
 #include "app/task_script.hpp"
@@ -143,6 +145,10 @@ int scaling(int seeds, double time_limit_s) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // One JSON line per result on stdout: OMPL's own messages (RRTConnect's "Created N states")
+  // only with BENCH_OMPL_LOG set, as in bench_planner.
+  ompl::msg::setLogLevel(std::getenv("BENCH_OMPL_LOG") ? ompl::msg::LOG_DEBUG
+                                                       : ompl::msg::LOG_NONE);
   if (argc > 1 && std::string(argv[1]) == "--scaling")
     return scaling(argc > 2 ? std::max(1, std::atoi(argv[2])) : 5,
                    argc > 3 ? std::atof(argv[3]) : 60.0);
