@@ -232,6 +232,28 @@ std::vector<Eigen::VectorXd> GraspAssigner::configuration(
   return q;
 }
 
+bool GraspAssigner::holdTogether(CollisionContext& context, const PosedAssignment& held,
+                                 const PosedAssignment& next,
+                                 const Eigen::Isometry3d& world_from_object) const {
+  for (int a : next.scene_arms)
+    if (std::find(held.scene_arms.begin(), held.scene_arms.end(), a) != held.scene_arms.end())
+      return false;
+  std::vector<Eigen::VectorXd> q = configuration(held, world_from_object);
+  const std::vector<Eigen::VectorXd> q_next = configuration(next, world_from_object);
+  std::vector<int> arms = held.scene_arms;
+  for (int a : next.scene_arms) {
+    const SceneArm& arm = scene_.arms()[a];
+    for (int v : arm.arm_variables) q[arm.mechanism][v] = q_next[arm.mechanism][v];
+    for (int v : arm.finger_variables) q[arm.mechanism][v] = q_next[arm.mechanism][v];
+    arms.push_back(a);
+  }
+  WorldState& state = context.scratchState();
+  state.arm_q = std::move(q);
+  state.world_from_object = world_from_object;
+  state.allowed = scene_.allowedFor(arms);
+  return !context.inCollision(state);
+}
+
 Infeasibility GraspAssigner::checkCollision(CollisionContext& context, const PosedAssignment& posed,
                                             const Eigen::Isometry3d& world_from_object,
                                             AssignmentCounts* counts, BodyId support) const {

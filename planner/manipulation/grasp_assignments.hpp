@@ -136,6 +136,11 @@ class GraspAssigner {
   Infeasibility checkCollision(CollisionContext& context, const PosedAssignment& posed,
                                const Eigen::Isometry3d& world_from_object,
                                AssignmentCounts* counts = nullptr, BodyId support = -1) const;
+  // Whether `held` and `next`, on disjoint arms, hold the object at X together, clear of the
+  // world and of each other (the object touching only their contact links): the state a
+  // single-arm regrasp from one to the other passes through. False when they share an arm.
+  bool holdTogether(CollisionContext& context, const PosedAssignment& held,
+                    const PosedAssignment& next, const Eigen::Isometry3d& world_from_object) const;
   // The same assignment at a neighbouring pose X, continuing `from`: per arm the IK answer
   // nearest its previous posture, rejected (kDiscontinuous) when any of its joints moves more
   // than continuity_rad. Collision is NOT checked here (callers cache it).

@@ -453,51 +453,22 @@ class TaskPlanner {
     return out;
   }
 
-  // The assignments of `all` (every one feasible at x, in the air) that a regrasp can reach:
-  // taking one means another arm holds meanwhile, so each needs a partner in `all` on other
-  // arms with which it holds the object at once, clear of it. (A grasp next to the face that
-  // leaves the other hand no room can never be taken there, and a layer starting with it
-  // fails its regrasp whatever else is chosen.)
-  // Those that partner an arriving assignment come first: the regrasp is then one arm taking
-  // its grasp and the other letting go, where any other partner needs more changes than the
-  // regrasp's depth allows (take, change, let go, take, let go).
-  std::vector<PosedAssignment> partnered(std::vector<PosedAssignment> all,
-                                         const std::vector<PathEntry>& arriving,
-                                         const Eigen::Isometry3d& x) {
-    std::vector<PosedAssignment> direct, out;
-    for (std::size_t i = 0; i < all.size(); ++i) {
-      if (partners(all[i], arriving, x)) {
-        direct.push_back(all[i]);
-        continue;
-      }
-      std::vector<PathEntry> others;
-      for (std::size_t j = 0; j < all.size(); ++j) others.push_back({all[j], -1, false});
-      if (partners(all[i], others, x)) out.push_back(std::move(all[i]));
+  // The assignments of `all` (every one feasible at x, in the air) that a regrasp can reach
+  // from the arriving list: those another arm can take while an arriving one still holds (the
+  // object-path search's reset rule, ObjectPathSettings::reset_needs_joint_hold). A grasp next
+  // to the face that leaves the other hand no room cannot be taken there, and a layer starting
+  // with it would fail its regrasp whatever else is chosen.
+  std::vector<PosedAssignment> takeable(std::vector<PosedAssignment> all,
+                                        const std::vector<PathEntry>& arriving,
+                                        const Eigen::Isometry3d& x) {
+    std::vector<PosedAssignment> out;
+    for (PosedAssignment& p : all) {
+      bool joins = !settings_.object_path.reset_needs_joint_hold;
+      for (std::size_t e = 0; e < arriving.size() && !joins; ++e)
+        joins = assigner_.holdTogether(context_, arriving[e].posed, p, x);
+      if (joins) out.push_back(std::move(p));
     }
-    return direct.empty() ? out : direct;
-  }
-  // Whether p can hold at x together with one of `with` (on other arms), clear of each other.
-  bool partners(const PosedAssignment& p, const std::vector<PathEntry>& with,
-                const Eigen::Isometry3d& x) {
-    bool found = false;
-    for (std::size_t j = 0; j < with.size() && !found; ++j) {
-      {
-        bool disjoint = true;
-        for (int a : p.scene_arms)
-          for (int b : with[j].posed.scene_arms) disjoint = disjoint && a != b;
-        if (!disjoint) continue;
-        HoldState both = fromPosed(p);
-        const HoldState other = fromPosed(with[j].posed);
-        for (std::size_t a = 0; a < both.size(); ++a)
-          if (other[a].grasp >= 0) both[a] = other[a];
-        WorldState& w = context_.scratchState();
-        w.arm_q = configOf(both, x);
-        w.world_from_object = x;
-        w.allowed = scene_.allowedFor(attached(both), -1);
-        found = !context_.inCollision(w);
-      }
-    }
-    return found;
+    return out;
   }
 
   // Straight vertical move in steps of at most one cell; the node at `touching` (0 or last)
@@ -521,7 +492,7 @@ class TaskPlanner {
             assigner_.enumerate(context_, here.world_from_object, nullptr, &stats_.ik_calls);
         here.arriving = std::move(here.list);
         here.list.clear();
-        for (PosedAssignment& p : partnered(all, here.arriving, here.world_from_object))
+        for (PosedAssignment& p : takeable(std::move(all), here.arriving, here.world_from_object))
           here.list.push_back({std::move(p), -1, false});
         here.reset = true;
         node.list = pruneStraight(here, x, s == steps ? support_at_end : -1);

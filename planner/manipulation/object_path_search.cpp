@@ -274,30 +274,6 @@ class Search {
     nodes_.resize(size);
   }
 
-  // Whether `held` and `next`, on disjoint arms, hold the object at x together: the state a
-  // single-arm regrasp from one to the other passes through (both posed, the object touching
-  // only their contact links).
-  bool holdTogether(const PosedAssignment& held, const PosedAssignment& next,
-                    const Eigen::Isometry3d& x) {
-    for (int a : next.scene_arms)
-      if (std::find(held.scene_arms.begin(), held.scene_arms.end(), a) != held.scene_arms.end())
-        return false;
-    std::vector<Eigen::VectorXd> q = assigner_.configuration(held, x);
-    const std::vector<Eigen::VectorXd> q_next = assigner_.configuration(next, x);
-    std::vector<int> arms = held.scene_arms;
-    for (int a : next.scene_arms) {
-      const SceneArm& arm = scene_.arms()[a];
-      for (int v : arm.arm_variables) q[arm.mechanism][v] = q_next[arm.mechanism][v];
-      for (int v : arm.finger_variables) q[arm.mechanism][v] = q_next[arm.mechanism][v];
-      arms.push_back(a);
-    }
-    WorldState& state = context_.scratchState();
-    state.arm_q = std::move(q);
-    state.world_from_object = x;
-    state.allowed = scene_.allowedFor(arms);
-    return !context_.inCollision(state);
-  }
-
   // Every assignment feasible at the current node (with reset_needs_joint_hold, those another
   // arm can take while an arriving assignment still holds): a regrasp point (Koga et al. §3.2).
   bool resetHere() {
@@ -315,7 +291,7 @@ class Search {
     for (const PosedAssignment& p : all) {
       bool joins = !settings_.reset_needs_joint_hold;
       for (std::size_t e = 0; e < node.list.size() && !joins; ++e)
-        joins = holdTogether(node.list[e].posed, p, node.world_from_object);
+        joins = assigner_.holdTogether(context_, node.list[e].posed, p, node.world_from_object);
       if (joins) list.push_back({p, -1, false});
     }
     if (list.empty()) return false;  // no regrasp could reach any of them here
