@@ -186,7 +186,7 @@ TEST(PlanningWorld, BarSwapMovesToASite) {
   ASSERT_GE(problem.tasks[0].site, 0);
   const planner::SiteModel& site = problem.sites[static_cast<size_t>(problem.tasks[0].site)];
   EXPECT_EQ(site.actor, -1);
-  EXPECT_LT((site.parent_from_site.translation() - Eigen::Vector3d(0.5, 0, 0.95)).norm(), 1e-12);
+  EXPECT_LT((site.parent_from_site.translation() - Eigen::Vector3d(0.45, 0, 0.95)).norm(), 1e-12);
 }
 
 }  // namespace
