@@ -544,9 +544,6 @@ class TaskPlanner {
     for (int attempt = 0; attempt < std::max(1, settings_.object_path_attempts); ++attempt) {
       const double remaining = settings_.time_limit_s - seconds(run_start_);
       if (remaining <= 0) break;
-      // Later attempts only start within their share of the budget.
-      if (attempt > 0 && seconds(run_start_) > settings_.object_path_share * settings_.time_limit_s)
-        break;
       std::vector<PathNode> candidate = lifted;
       const Status s = objectPathAttempt(*assigner, start, end, goal, goal_support, remaining,
                                          candidate);

@@ -26,11 +26,10 @@ struct ManipulationSettings {
   std::uint64_t seed = 1;          // one seed for the whole run: same seed, same plan
   double time_limit_s = 30.0;      // wall-clock budget for all tasks together (s)
   ObjectPathSettings object_path;  // grid step (m), IK-continuity threshold (rad), sliding, RPP K/T
-  // Object-path searches per task (successive seeds); the path with the fewest list resets
-  // (regrasp points) is kept. Attempts after the first start only while the run has used less
-  // than object_path_share of time_limit_s.
+  // Object-path searches per task (successive seeds); the layer search takes the paths with the
+  // fewest list resets (regrasp points) first. All of them run (only the time limit stops them),
+  // so that the plan does not depend on the machine's speed.
   int object_path_attempts = 4;
-  double object_path_share = 0.25;
   double lift_m = 0.03;            // lift off / lower onto a support, straight up/down (m)
   double pick_up_height_m = 0.15;  // `pick up`: how high above its support the object ends (m)
   int regrasp_depth = 4;           // most single-arm changes in one regrasp sequence
