@@ -65,11 +65,11 @@ std::vector<Eigen::VectorXd> PathSmoother::smooth(const MotionValidator& validat
     };
     const Eigen::VectorXd a = point(i, s1), b = point(j, s2);
     // The new waypoints lie on checked segments but between samples: check them, then the
-    // shortcut. The two stubs that join them to the remaining waypoints are pieces of
-    // segments already proven (every point of a proven segment is within one resolution of a
-    // checked sample, and so is every point of a piece of it), so they are not checked again;
-    // callers that re-validate the smoothed path (as the manipulation planner does) sample
-    // them at their own ends.
+    // shortcut. The two short pieces that join them to the remaining waypoints (path[i] -> a,
+    // b -> path[j + 1]) lie on segments already proven: every point of a proven segment is
+    // within one resolution of a checked sample, and so is every point of a piece of it. So
+    // they are not checked again (the manipulation planner re-validates every smoothed
+    // segment anyway).
     if (!space.isValid(context, a) || !space.isValid(context, b)) continue;
     const double old_length = s2 - s1;
     const double new_length = space.distance(a, b);

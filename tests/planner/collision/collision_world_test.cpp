@@ -234,16 +234,22 @@ TEST(ArmJointSpace, DisplacementBoundCoversEveryVertexMotion) {
   }
 }
 
+// `count` random configurations of `tree` from generator seed `seed`.
+std::vector<Eigen::VectorXd> randomSamples(const KinematicTree& tree, std::uint64_t seed,
+                                           int count) {
+  std::vector<Eigen::VectorXd> samples;
+  Random rng(seed);
+  for (int i = 0; i < count; ++i) samples.push_back(tree.randomConfiguration(rng));
+  return samples;
+}
+
 // A context being built in one thread (its FCL objects recompute the shared geometry's local
 // AABB in place) while another thread queries: the querying thread still sees the serial
 // answers. Without the geometry lock (fcl_world_data.hpp) the querying thread reads a
 // half-recomputed bounding radius and misses collisions.
 TEST(CollisionContext, BuildingAContextWhileAnotherQueriesGivesTheSerialAnswers) {
   const auto scene = makeHumanTableScene();
-  const KinematicTree& tree = scene.arm->tree();
-  std::vector<Eigen::VectorXd> samples;
-  Random rng(7);
-  for (int i = 0; i < 300; ++i) samples.push_back(tree.randomConfiguration(rng));
+  const std::vector<Eigen::VectorXd> samples = randomSamples(scene.arm->tree(), 7, 300);
   std::vector<char> serial(samples.size()), seen(samples.size());
   CollisionContext context(*scene.world);
   for (std::size_t i = 0; i < samples.size(); ++i)
@@ -265,10 +271,7 @@ TEST(CollisionContext, BuildingAContextWhileAnotherQueriesGivesTheSerialAnswers)
 // One const world, one context per thread: both threads see the same answers as a serial run.
 TEST(CollisionContext, ContextsPerThreadShareOneWorld) {
   const auto scene = makeHumanTableScene();
-  const KinematicTree& tree = scene.arm->tree();
-  std::vector<Eigen::VectorXd> samples;
-  Random rng(5);
-  for (int i = 0; i < 400; ++i) samples.push_back(tree.randomConfiguration(rng));
+  const std::vector<Eigen::VectorXd> samples = randomSamples(scene.arm->tree(), 5, 400);
   std::vector<char> serial(samples.size()), results[2];
   {
     CollisionContext context(*scene.world);
